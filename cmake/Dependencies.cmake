@@ -1,0 +1,15 @@
+# All third-party dependencies come from Debian packages (scripts/setup installs them).
+find_package(PkgConfig REQUIRED)
+find_package(Threads REQUIRED)
+pkg_check_modules(LCM REQUIRED IMPORTED_TARGET lcm)      # lcm 1.3.1 ships no CMake config
+find_program(LCM_GEN lcm-gen REQUIRED)
+find_package(Java 17 COMPONENTS Development)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(fmt REQUIRED)
+find_package(GTest REQUIRED)
+find_package(benchmark REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
+pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)

@@ -1,0 +1,2 @@
+# drive_node parameters
+control_hz: 100

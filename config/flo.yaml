@@ -1,0 +1,2 @@
+# flo parameters
+control_hz: 100

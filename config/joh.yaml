@@ -1,0 +1,2 @@
+# joh parameters
+control_hz: 100

@@ -1,0 +1,2 @@
+# unix_host parameters
+control_hz: 100

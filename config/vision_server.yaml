@@ -1,0 +1,2 @@
+# vision_server parameters
+control_hz: 100

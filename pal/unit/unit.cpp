@@ -1,0 +1,176 @@
+#include "pal/unit/unit.hpp"
+
+#include <filesystem>
+#include <iostream>
+#include <poll.h>
+#include <unistd.h>
+
+#include <spdlog/spdlog.h>
+
+#include "pal/core/log.hpp"
+#include "pal/posix/realtime.hpp"
+#include "pal/posix/signals.hpp"
+#include "pal/posix/wall_clock.hpp"
+#include "pal/simtime/lockstep.hpp"
+#include "pal/simtime/sim_clock.hpp"
+
+#ifndef CLEANING_CONFIG_DIR
+#define CLEANING_CONFIG_DIR "config"
+#endif
+
+namespace pal {
+
+std::string config_dir() {
+  if (const char* env = std::getenv("CLEANING_CONFIG_DIR")) return env;
+  return CLEANING_CONFIG_DIR;
+}
+
+Unit::Unit(UnitOptions opt) : opt_(std::move(opt)) {
+  if (opt_.clock != "wall" && opt_.clock != "sim")
+    throw Error("--clock '{}': expected wall or sim", opt_.clock);
+  if (opt_.lockstep && opt_.clock != "sim") opt_.clock = "sim";
+  setup_logging(opt_.name, opt_.log_dir, opt_.log_level);
+  if (opt_.config.empty()) {
+    const std::string def = config_dir() + "/" + opt_.name + ".yaml";
+    params_ = std::filesystem::exists(def) ? Params::load(def) : Params();
+  } else {
+    params_ = Params::load(opt_.config);
+  }
+  for (const auto& s : opt_.sets) params_.set_override(s);
+  if (opt_.realtime) {
+    const auto r = enter_realtime(50);
+    if (r.fifo && r.locked) spdlog::info("real time: {}", r.message);
+    else spdlog::warn("real time: {}", r.message);
+  }
+  lcm_ = std::make_unique<LcmNode>(opt_.lcm_url);
+  wall_ = std::make_unique<WallClock>();
+  if (opt_.clock == "sim") {
+    sim_ = std::make_unique<SimClock>();
+    participant_ = std::make_unique<LockstepParticipant>(*lcm_, opt_.name, opt_.lockstep, *sim_);
+  }
+  health_ = std::make_unique<HealthPublisher>(opt_.name, *lcm_);
+  health_->add_counter("lcm_handler_errors", [this] { return static_cast<double>(lcm_->handler_errors()); });
+  health_->add_counter("lcm_publish_errors", [this] { return static_cast<double>(lcm_->publish_errors()); });
+  install_stop_signals();
+}
+
+Unit::~Unit() = default;
+
+const Clock& Unit::clock() const {
+  if (sim_) return *sim_;
+  return *wall_;
+}
+
+void Unit::every(double rate_hz, std::string name, PeriodicTask::Fn fn) {
+  tasks_.add(std::move(name), rate_hz, std::move(fn));
+}
+
+void Unit::stop() { stop_ = true; }
+bool Unit::stopping() const { return stop_ || stop_requested(); }
+
+void Unit::publish_health() {
+  health_->publish(clock().now_us(), monotonic_us(), extra_stats_ ? extra_stats_() : tasks_.totals());
+}
+
+void Unit::service_health() {
+  const int64_t now = wall_->now_us();
+  if (now < next_health_us_) return;
+  publish_health();
+  next_health_us_ = now + static_cast<int64_t>(1e6 / opt_.health_hz);
+}
+
+void Unit::finish_run() {
+  if (finished_) return;
+  finished_ = true;
+  health_->set_state("stopping", stop_requested() ? "signal " + std::to_string(last_signal()) : "");
+  for (auto& fn : stop_fns_) {
+    try {
+      fn();
+    } catch (const std::exception& e) {
+      spdlog::error("while stopping: {}", e.what());
+    }
+  }
+  publish_health();
+  if (participant_) participant_->leave();
+  spdlog::info("{} stopped", opt_.name);
+}
+
+int Unit::run() {
+  spdlog::info("{} starting: lcm {}, clock {}{}, pid {}", opt_.name, opt_.lcm_url, opt_.clock,
+               opt_.lockstep ? " (lockstep)" : "", getpid());
+  if (health_->state() == "starting") health_->set_state("running");
+  if (sim_) run_sim();
+  else run_wall();
+  finish_run();
+  return 0;
+}
+
+void Unit::run_wall() {
+  tasks_.start(wall_->now_us());
+  auto elapsed = [] { return monotonic_us(); };
+  pollfd fds[2] = {{lcm_->fileno(), POLLIN, 0}, {stop_fd(), POLLIN, 0}};
+  while (!stopping()) {
+    const int64_t now = wall_->now_us();
+    tasks_.poll(now, elapsed);
+    service_health();
+    const int64_t next = std::min(tasks_.next_deadline_us(), next_health_us_);
+    const int64_t wait_us = std::max<int64_t>(0, next - wall_->now_us());
+    const int timeout_ms = static_cast<int>(std::min<int64_t>(wait_us / 1000, 100));
+    if (poll(fds, 2, timeout_ms) > 0 && (fds[0].revents & POLLIN)) lcm_->drain();
+    if (wait_us < 1000 && wait_us > 0) wall_->sleep_until(next);
+  }
+}
+
+void Unit::run_sim() {
+  auto elapsed = [] { return monotonic_us(); };
+  bool started = false;
+  participant_->on_tick([&](const cleaning::sim_clock_t& m) {
+    if (!started) {
+      tasks_.start(m.sim_utime);
+      started = true;
+    }
+    tasks_.poll(m.sim_utime, elapsed);
+    for (auto& fn : tick_fns_) fn(m.tick, m.sim_utime);
+    if (m.stopping) stop_ = true;
+  });
+  pollfd fds[2] = {{lcm_->fileno(), POLLIN, 0}, {stop_fd(), POLLIN, 0}};
+  while (!stopping()) {
+    participant_->keep_registered(monotonic_us());
+    service_health();
+    if (poll(fds, 2, 50) > 0 && (fds[0].revents & POLLIN)) lcm_->drain();
+  }
+}
+
+UnitMain::UnitMain(std::string name, std::string description) : app_(std::move(description), name) {
+  opt_.name = std::move(name);
+  app_.add_option("--name", opt_.name, "process name (health, logs, lockstep)")->capture_default_str();
+  app_.add_option("-c,--config", opt_.config, "YAML parameter file (default: config/<name>.yaml)");
+  app_.add_option("--set", opt_.sets, "override a parameter: KEY=VALUE (repeatable)");
+  app_.add_option("--lcm-url", opt_.lcm_url, "LCM URL")->capture_default_str();
+  app_.add_option("--clock", opt_.clock, "wall or sim")->capture_default_str()
+      ->check(CLI::IsMember({"wall", "sim"}));
+  app_.add_flag("--lockstep", opt_.lockstep, "follow the sim's clock in lockstep (implies --clock sim)");
+  app_.add_option("--log-dir", opt_.log_dir, "also log to DIR/<name>.log");
+  app_.add_option("--log-level", opt_.log_level, "trace, debug, info, warn, error")->capture_default_str();
+  app_.add_flag("--realtime", opt_.realtime, "SCHED_FIFO and locked memory where allowed");
+}
+
+int UnitMain::run(int argc, char** argv, const std::function<void(Unit&)>& setup) {
+  try {
+    app_.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app_.exit(e);
+  }
+  try {
+    Unit unit(opt_);
+    setup(unit);
+    unit.params().finish();
+    return unit.run();
+  } catch (const std::exception& e) {
+    std::cerr << opt_.name << ": error: " << e.what() << std::endl;
+    spdlog::error("{}", e.what());
+    return 2;
+  }
+}
+
+}  // namespace pal

@@ -1,0 +1,1 @@
+cleaning_executable(flo SOURCES main.cpp DEPS pal_unit)

@@ -1,0 +1,338 @@
+#!/usr/bin/env python3
+"""The run contract: start the whole process set on a scenario, show progress, stop it
+cleanly at the end or on Ctrl-C, and leave run.lcmlog, logs/ and report.json in --out."""
+import argparse
+import datetime
+import json
+import os
+import select
+import signal
+import subprocess
+import sys
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(os.path.dirname(HERE))
+DEFAULT_LCM_URL = "udpm://239.255.76.67:7667?ttl=0"
+CAN_DEFAULT = {"flo": "vcan0", "joh": "vcan1"}
+
+
+def parse_args(argv):
+    p = argparse.ArgumentParser(prog="scripts/launch", description=__doc__)
+    p.add_argument("--scenario", default=os.path.join(ROOT, "config/scenarios/lab.yaml"))
+    p.add_argument("--robots", default="flo,joh", help="comma-separated subset of flo,joh")
+    p.add_argument("--duration", type=float, default=900.0, help="sim seconds (default 900)")
+    p.add_argument("--seed", type=int, default=1)
+    mode = p.add_mutually_exclusive_group()
+    mode.add_argument("--lockstep", action="store_true", help="lockstep: as fast as the processes allow")
+    mode.add_argument("--rtf", type=float, default=None, help="real-time factor (default 1)")
+    p.add_argument("--can", choices=["auto", "vcan", "udpmc"], default="auto")
+    p.add_argument("--out", default=None, help="output folder (default runs/<timestamp>/)")
+    p.add_argument("--build-dir", default=os.environ.get("CLEANING_BUILD_DIR", os.path.join(ROOT, "build")))
+    p.add_argument("--lcm-url", default=os.environ.get("CLEANING_LCM_URL", DEFAULT_LCM_URL))
+    p.add_argument("--max-restarts", type=int, default=3, help="restarts of a process that dies")
+    p.add_argument("--stop-grace", type=float, default=2.0, help="seconds between SIGINT and SIGKILL")
+    p.add_argument("--quiet", action="store_true", help="no progress line")
+    a = p.parse_args(argv)
+    a.robots = [r for r in a.robots.split(",") if r]
+    for r in a.robots:
+        if r not in ("flo", "joh"):
+            p.error(f"--robots: unknown robot '{r}' (known: flo, joh)")
+    if not a.robots:
+        p.error("--robots: name at least one robot")
+    if a.rtf is not None and a.rtf < 0:
+        p.error("--rtf must be positive (or 0 for unpaced)")
+    if not os.path.exists(a.scenario):
+        p.error(f"--scenario {a.scenario}: no such file")
+    if ":" not in a.lcm_url or "ttl=0" not in a.lcm_url and "ttl=1" not in a.lcm_url:
+        p.error(f"--lcm-url {a.lcm_url}: give an explicit ttl (ttl=0 keeps traffic on this host)")
+    return a
+
+
+def can_url(mode, robot):
+    iface = CAN_DEFAULT[robot]
+    port = 43113 + (0 if robot == "flo" else 1)
+    if mode == "vcan":
+        return f"socketcan:{iface}"
+    if mode == "udpmc":
+        return f"udpmc:239.74.163.2:{port}"
+    return f"auto:{iface}:udpmc:239.74.163.2:{port}"
+
+
+class Proc:
+    def __init__(self, name, argv, log_dir, participant):
+        self.name, self.argv, self.log_dir, self.participant = name, argv, log_dir, participant
+        self.popen = None
+        self.restarts = 0
+        self.exit_status = None     # last exit status (negative = signal)
+        self.deaths = []            # abnormal exits while the run was going on
+        self.health = {}
+
+    def start(self):
+        self.log = open(os.path.join(self.log_dir, f"{self.name}.log"), "ab")
+        self.popen = subprocess.Popen(self.argv, stdout=self.log, stderr=subprocess.STDOUT,
+                                      stdin=subprocess.DEVNULL, start_new_session=True)
+        self.exit_status = None
+
+    def poll(self):
+        if self.popen is None:
+            return self.exit_status
+        r = self.popen.poll()
+        if r is not None:
+            self.exit_status = r
+            self.popen = None
+            self.log.close()
+        return r
+
+    def alive(self):
+        return self.popen is not None and self.popen.poll() is None
+
+    def signal(self, sig):
+        if self.alive():
+            try:
+                os.killpg(self.popen.pid, sig)
+            except ProcessLookupError:
+                pass
+
+
+class Monitor:
+    """Follows HEALTH, SIM_CLOCK and SIM_METRICS over LCM for the progress line and report."""
+
+    def __init__(self, url):
+        sys.path.insert(0, os.path.join(ARGS.build_dir, "lcmtypes/python"))
+        import lcm  # noqa: E402  (from the venv)
+        from cleaning import health_t, sim_clock_t, sim_metrics_t  # noqa: E402
+        self.types = {"HEALTH": health_t, "SIM_CLOCK": sim_clock_t, "SIM_METRICS": sim_metrics_t}
+        self.lc = lcm.LCM(url)
+        self.health, self.clock, self.metrics = {}, None, None
+        self.decode_errors = 0
+        for ch in self.types:
+            self.lc.subscribe(ch, self.on)
+
+    def on(self, channel, data):
+        try:
+            msg = self.types[channel].decode(data)
+        except Exception:
+            self.decode_errors += 1
+            return
+        if channel == "HEALTH":
+            self.health[msg.name] = msg
+        elif channel == "SIM_CLOCK":
+            self.clock = msg
+        else:
+            self.metrics = msg
+
+    def spin(self, timeout_s):
+        end = time.monotonic() + timeout_s
+        while True:
+            left = end - time.monotonic()
+            if left <= 0:
+                return
+            r, _, _ = select.select([self.lc.fileno()], [], [], left)
+            if r:
+                self.lc.handle()
+
+
+def metrics_dict(m):
+    if m is None:
+        return None
+    return {"initial": m.initial, "on_floor": m.on_floor, "in_brush": m.in_brush,
+            "in_piles": m.in_piles, "vacuumed": m.vacuumed,
+            "wall_zone_initial": m.wall_zone_initial, "wall_zone_on_floor": m.wall_zone_on_floor}
+
+
+def main(argv):
+    global ARGS
+    ARGS = a = parse_args(argv)
+    bindir = os.path.join(a.build_dir, "bin")
+    stamp = datetime.datetime.now().strftime("%Y%m%d-%H%M%S")
+    out = os.path.abspath(a.out or os.path.join(ROOT, "runs", stamp))
+    logs = os.path.join(out, "logs")
+    os.makedirs(logs, exist_ok=True)
+    lockstep = a.lockstep
+    rtf = 1.0 if a.rtf is None else a.rtf
+
+    common = ["--lcm-url", a.lcm_url]   # each process's stdout and stderr go to logs/<name>.log
+    clock = ["--lockstep"] if lockstep else ["--clock", "sim"]
+    procs = []
+
+    def add(name, exe, extra, participant=True):
+        argv = [os.path.join(bindir, exe), "--name", name] + common + (clock if participant else []) + extra
+        procs.append(Proc(name, argv, logs, participant))
+
+    for r in a.robots:
+        add(f"drive_{r}", "drive_node", ["--robot", r, "--bus", can_url(a.can, r)])
+    if "joh" in a.robots:
+        add("vision_server", "vision_server", [])
+    add("unix_host", "unix_host", [])
+    for r in a.robots:
+        add(r, r, ["--bus", can_url(a.can, r)])
+    participants = [p.name for p in procs]
+    sim_argv = [os.path.join(bindir, "sim"), "--name", "sim"] + common + [
+        "--scenario", os.path.abspath(a.scenario), "--seed", str(a.seed), "--duration", str(a.duration),
+        "--robots", ",".join(a.robots)]
+    sim_argv += (["--lockstep", "--participants", ",".join(participants)] if lockstep else ["--rtf", str(rtf)])
+    sim = Proc("sim", sim_argv, logs, False)
+
+    for p in procs + [sim]:
+        if not os.access(p.argv[0], os.X_OK):
+            sys.exit(f"scripts/launch: {p.argv[0]} is missing: build first (scripts/build)")
+
+    tty = sys.stdout.isatty() and not a.quiet
+    say = lambda s: print(f"[launch] {s}", flush=True)  # noqa: E731
+    say(f"output: {out}")
+    say(f"scenario {os.path.relpath(a.scenario, ROOT)}, robots {','.join(a.robots)}, seed {a.seed}, "
+        f"{'lockstep' if lockstep else f'rtf {rtf}'}, {a.duration:g} sim s, can {a.can}")
+
+    stop = {"sig": None}
+
+    def on_signal(sig, _):
+        stop["sig"] = sig
+    signal.signal(signal.SIGINT, on_signal)
+    signal.signal(signal.SIGTERM, on_signal)
+
+    logger = subprocess.Popen(["lcm-logger", f"--lcm-url={a.lcm_url}", "-f", "-q", os.path.join(out, "run.lcmlog")],
+                              stdout=open(os.path.join(logs, "lcm-logger.log"), "wb"), stderr=subprocess.STDOUT,
+                              start_new_session=True)
+    mon = Monitor(a.lcm_url)
+    wall0 = time.monotonic()
+    for p in procs:
+        p.start()
+    sim.start()
+    say(f"started {len(procs) + 1} processes: {', '.join(p.name for p in procs + [sim])}")
+
+    last_line = 0.0
+    ended_by = None
+    while True:
+        mon.spin(0.1)
+        if stop["sig"] is not None:
+            ended_by = f"signal {stop['sig']}"
+            break
+        rc = sim.poll()
+        if rc is not None:
+            ended_by = "duration" if rc == 0 else f"sim exited with status {rc}"
+            break
+        for p in procs:
+            rc = p.poll()
+            if rc is not None and p.popen is None:
+                p.deaths.append(rc)
+                say(f"process {p.name} died (exit status {rc}); see {os.path.relpath(logs, os.getcwd())}/{p.name}.log")
+                if p.restarts < a.max_restarts:
+                    p.restarts += 1
+                    say(f"restarting {p.name} ({p.restarts}/{a.max_restarts})")
+                    p.start()
+        now = time.monotonic()
+        if now - last_line >= (0.5 if tty else 5.0) and not a.quiet:
+            last_line = now
+            line = progress(mon, procs + [sim], now - wall0)
+            if tty:
+                print("\r\033[K" + line, end="", flush=True)
+            else:
+                print(line, flush=True)
+    if tty:
+        print()
+    say(f"stopping ({ended_by})")
+    # The sim's last tick tells participants to stop; give them the grace period, then SIGINT, then SIGKILL.
+    t_stop = time.monotonic()
+    everyone = procs + [sim]
+    if ended_by != "duration":
+        for p in everyone:
+            p.signal(signal.SIGINT)
+    deadline = time.monotonic() + a.stop_grace
+    sent_int = ended_by != "duration"
+    while any(p.alive() for p in everyone):
+        mon.spin(0.05)
+        if not sent_int and time.monotonic() > t_stop + a.stop_grace / 2:
+            for p in everyone:
+                p.signal(signal.SIGINT)
+            sent_int = True
+            deadline = time.monotonic() + a.stop_grace
+        if time.monotonic() > deadline:
+            for p in everyone:
+                if p.alive():
+                    say(f"{p.name} did not stop within {a.stop_grace} s of SIGINT: killed")
+                    p.signal(signal.SIGKILL)
+            time.sleep(0.1)
+            break
+    stop_seconds = time.monotonic() - t_stop
+    for p in everyone:
+        p.poll()
+    mon.spin(0.2)
+    logger.send_signal(signal.SIGINT)
+    try:
+        logger.wait(timeout=3)
+    except subprocess.TimeoutExpired:
+        logger.kill()
+    wall = time.monotonic() - wall0
+
+    report = {
+        "scenario": os.path.relpath(os.path.abspath(a.scenario), ROOT),
+        "seed": a.seed,
+        "robots": {},
+        "mode": "lockstep" if lockstep else f"rtf {rtf}",
+        "can": a.can,
+        "sim_seconds": (mon.clock.sim_utime * 1e-6) if mon.clock else 0.0,
+        "wall_seconds": round(wall, 3),
+        "stop_seconds": round(stop_seconds, 3),
+        "ended_by": ended_by,
+        "processes": {},
+        "monitor_decode_errors": mon.decode_errors,
+        "lcm_log": "run.lcmlog",
+    }
+    for p in everyone:
+        h = mon.health.get(p.name)
+        report["processes"][p.name] = {
+            "exit_status": p.exit_status,
+            "restarts": p.restarts,
+            "deaths": p.deaths,
+            "decode_errors": h.decode_errors if h else None,
+            "last_state": h.state if h else None,
+            "health_seen": h is not None,
+            "overruns": h.overruns if h else None,
+        }
+    if mon.metrics is not None:
+        report["litter"] = metrics_dict(mon.metrics)
+        for rm in mon.metrics.robots:
+            report["robots"].setdefault(rm.name, {}).update(
+                {"distance_m": rm.distance_m, "collisions": rm.collisions, "coverage_m2": rm.coverage_m2})
+    for r in a.robots:
+        report["robots"].setdefault(r, {})
+    with open(os.path.join(out, "report.json"), "w") as f:
+        json.dump(report, f, indent=2)
+    bad = [n for n, p in report["processes"].items() if p["exit_status"] not in (0,) or p["deaths"]]
+    say(f"{report['sim_seconds']:.1f} sim s in {wall:.1f} wall s; stopped in {stop_seconds:.2f} s")
+    for n, p in report["processes"].items():
+        say(f"  {n:14s} exit {p['exit_status']!s:4s} restarts {p['restarts']}  decode errors {p['decode_errors']}")
+    if report.get("litter"):
+        l = report["litter"]
+        say(f"  litter: {l['initial']} initial, {l['on_floor']} on floor, {l['in_piles']} in piles, "
+            f"{l['vacuumed']} vacuumed")
+    say(f"report: {os.path.join(out, 'report.json')}")
+    if bad:
+        say(f"processes that did not end cleanly: {', '.join(bad)}")
+        return 1
+    return 0 if ended_by in ("duration",) or (ended_by or "").startswith("signal") else 1
+
+
+def progress(mon, procs, wall):
+    parts = []
+    if mon.clock:
+        t = mon.clock.sim_utime * 1e-6
+        parts.append(f"t={t:7.1f} s  {t / wall if wall > 0 else 0:5.1f}x")
+    else:
+        parts.append("t=   --   (waiting for the sim)")
+    if mon.metrics:
+        m = mon.metrics
+        parts.append(f"litter left {m.on_floor + m.in_brush + m.in_piles}/{m.initial}")
+    states = []
+    for p in procs:
+        h = mon.health.get(p.name)
+        st = ("dead" if not p.alive() and p.exit_status not in (None, 0) else
+              (h.state if h else ("up" if p.alive() else "exited")))
+        states.append(f"{p.name}:{st}")
+    parts.append(" ".join(states))
+    return " | ".join(parts)
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))

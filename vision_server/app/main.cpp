@@ -1,0 +1,13 @@
+// `vision_server`: the MEP-style tracking vision server
+#include <spdlog/spdlog.h>
+
+#include "pal/unit/unit.hpp"
+
+int main(int argc, char** argv) {
+  pal::UnitMain m("vision_server", "vision_server: the MEP-style tracking vision server");
+
+  return m.run(argc, argv, [&](pal::Unit& u) {
+    const double rate = u.params().get<double>("control_hz", 100.0);
+    u.every(rate, "control", [](int64_t) {});
+  });
+}
