@@ -24,10 +24,13 @@ function(cleaning_executable name)
   cleaning_warnings(${name})
 endfunction()
 
-# cleaning_test(NAME SOURCES... DEPS ... [LABEL unit|integration|vcan] [TIMEOUT s]):
-# a GoogleTest binary; each TEST becomes its own CTest test with the label.
+# cleaning_test(NAME SOURCES... DEPS ... [LABEL unit|integration|vcan] [TIMEOUT s] [NETNS]
+#               [WRAPPER cmd]):
+# a GoogleTest binary; each TEST becomes its own CTest test with the label. NETNS runs
+# each test in a network namespace of its own (scripts/netns-run), for tests that use
+# LCM or udpmc; WRAPPER runs it through another command (scripts/vcan-run).
 function(cleaning_test name)
-  cmake_parse_arguments(A "" "LABEL;TIMEOUT" "SOURCES;DEPS" ${ARGN})
+  cmake_parse_arguments(A "NETNS" "LABEL;TIMEOUT;WRAPPER" "SOURCES;DEPS" ${ARGN})
   if(NOT A_LABEL)
     set(A_LABEL unit)
   endif()
@@ -40,6 +43,11 @@ function(cleaning_test name)
   target_compile_definitions(${name} PRIVATE
     CLEANING_SOURCE_DIR="${CMAKE_SOURCE_DIR}" CLEANING_BINARY_DIR="${CMAKE_BINARY_DIR}")
   cleaning_warnings(${name})
+  if(A_NETNS)
+    set_target_properties(${name} PROPERTIES CROSSCOMPILING_EMULATOR ${CMAKE_SOURCE_DIR}/scripts/netns-run)
+  elseif(A_WRAPPER)
+    set_target_properties(${name} PROPERTIES CROSSCOMPILING_EMULATOR "${A_WRAPPER}")
+  endif()
   gtest_discover_tests(${name} PROPERTIES LABELS ${A_LABEL} TIMEOUT ${A_TIMEOUT}
                        DISCOVERY_TIMEOUT 30)
 endfunction()

@@ -1,0 +1,97 @@
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "cleaning/health_t.hpp"
+#include "cleaning/pose2d_t.hpp"
+#include "pal/lcm/node.hpp"
+
+// Each test runs in its own network namespace (NETNS in CMake), so the default
+// URL is private to it.
+namespace {
+bool wait_for(pal::LcmNode& n, const std::function<bool()>& done, int ms = 2000) {
+  for (int i = 0; i < ms / 10 && !done(); ++i) n.handle(10);
+  return done();
+}
+}  // namespace
+
+TEST(LcmNode, TypedSubscribeWithALambda) {
+  pal::LcmNode a, b;
+  std::vector<cleaning::pose2d_t> got;
+  std::string chan;
+  b.subscribe<cleaning::pose2d_t>("POSE", [&](const cleaning::pose2d_t& m, const std::string& c, int64_t t) {
+    got.push_back(m);
+    chan = c;
+    EXPECT_GT(t, 0);
+  });
+  cleaning::pose2d_t p{1.5, -2.0, 0.25};
+  a.publish("POSE", p);
+  ASSERT_TRUE(wait_for(b, [&] { return !got.empty(); }));
+  EXPECT_EQ(chan, "POSE");
+  EXPECT_DOUBLE_EQ(got[0].x, 1.5);
+  EXPECT_DOUBLE_EQ(got[0].y, -2.0);
+  EXPECT_DOUBLE_EQ(got[0].theta, 0.25);
+  EXPECT_EQ(b.channel_stats().at("POSE").received, 1);
+  EXPECT_EQ(b.decode_errors(), 0);
+}
+
+TEST(LcmNode, UndecodableMessageIsCountedNotDelivered) {
+  pal::LcmNode a, b;
+  int delivered = 0;
+  b.subscribe<cleaning::health_t>("HEALTH", [&](const cleaning::health_t&, const std::string&, int64_t) { ++delivered; });
+  const char junk[] = "this is not a health_t";
+  a.publish_raw("HEALTH", junk, sizeof junk);
+  a.publish_raw("HEALTH", junk, 3);
+  cleaning::health_t ok;
+  ok.name = "x";
+  ok.n_counters = 0;
+  a.publish("HEALTH", ok);
+  ASSERT_TRUE(wait_for(b, [&] { return delivered == 1; }));
+  EXPECT_EQ(b.decode_errors(), 2);
+  EXPECT_EQ(b.channel_stats().at("HEALTH").decode_errors, 2);
+  EXPECT_EQ(b.channel_stats().at("HEALTH").received, 3);
+}
+
+TEST(LcmNode, WrongTypeOnAChannelIsADecodeError) {
+  // A pose on a channel where health is expected: the fingerprint differs.
+  pal::LcmNode a, b;
+  int delivered = 0;
+  b.subscribe<cleaning::health_t>("H", [&](const cleaning::health_t&, const std::string&, int64_t) { ++delivered; });
+  a.publish("H", cleaning::pose2d_t{1, 2, 3});
+  ASSERT_TRUE(wait_for(b, [&] { return b.decode_errors() == 1; }));
+  EXPECT_EQ(delivered, 0);
+}
+
+TEST(LcmNode, AThrowingHandlerIsCountedAndTheNodeGoesOn) {
+  pal::LcmNode a, b;
+  int n = 0;
+  b.subscribe<cleaning::pose2d_t>("P", [&](const cleaning::pose2d_t& m, const std::string&, int64_t) {
+    ++n;
+    if (m.x < 0) throw std::runtime_error("negative x");
+  });
+  a.publish("P", cleaning::pose2d_t{-1, 0, 0});
+  a.publish("P", cleaning::pose2d_t{1, 0, 0});
+  ASSERT_TRUE(wait_for(b, [&] { return n == 2; }));
+  EXPECT_EQ(b.handler_errors(), 1);
+}
+
+TEST(LcmNode, RawSubscriptionSeesBytes) {
+  pal::LcmNode a, b;
+  std::string got;
+  b.subscribe_raw("RAW.*", [&](const void* d, int size, const std::string& c, int64_t) {
+    got = c + ":" + std::string(static_cast<const char*>(d), static_cast<size_t>(size));
+  });
+  a.publish_raw("RAW_X", "abc", 3);
+  ASSERT_TRUE(wait_for(b, [&] { return !got.empty(); }));
+  EXPECT_EQ(got, "RAW_X:abc");
+}
+
+TEST(LcmNode, BadUrlIsAClearError) {
+  try {
+    pal::LcmNode n("nosuchprovider://x");
+    FAIL() << "expected an error";
+  } catch (const pal::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("nosuchprovider://x"), std::string::npos);
+  }
+}

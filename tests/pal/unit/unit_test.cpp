@@ -1,0 +1,68 @@
+// The unit framework end to end in one process: a unit runs its tasks on the wall
+// clock and publishes HEALTH at its rate; in sim time it follows SIM_CLOCK in lockstep.
+#include <gtest/gtest.h>
+
+#include <thread>
+
+#include "cleaning/health_t.hpp"
+#include "pal/posix/signals.hpp"
+#include "pal/simtime/lockstep.hpp"
+#include "pal/unit/unit.hpp"
+
+TEST(Unit, WallClockTasksAndHealth) {
+  pal::UnitOptions o;
+  o.name = "wall_unit";
+  o.health_hz = 20;
+  o.log_level = "warn";
+  pal::Unit u(o);
+  int runs = 0;
+  u.every(100.0, "t", [&](int64_t) {
+    if (++runs == 30) u.stop();
+  });
+  pal::LcmNode watcher;
+  std::vector<cleaning::health_t> got;
+  watcher.subscribe<cleaning::health_t>("HEALTH", [&](const cleaning::health_t& m, const std::string&, int64_t) {
+    got.push_back(m);
+  });
+  const int64_t t0 = pal::monotonic_us();
+  EXPECT_EQ(u.run(), 0);
+  const double took = static_cast<double>(pal::monotonic_us() - t0) * 1e-6;
+  EXPECT_EQ(runs, 30);
+  EXPECT_GT(took, 0.28);      // 30 runs at 100 Hz: 0.29 s from the first
+  EXPECT_LT(took, 1.0);
+  // The last message (published at stop) may still be on its way.
+  for (int i = 0; i < 200 && (got.empty() || got.back().state != "stopping"); ++i) watcher.handle(10);
+  ASSERT_GE(got.size(), 3u);  // 20 Hz over 0.3 s, plus the final one
+  EXPECT_EQ(got.back().state, "stopping");
+  EXPECT_EQ(got.back().name, "wall_unit");
+  EXPECT_GE(got.back().loops, 29);
+}
+
+TEST(Unit, SimClockLockstepFollowsTicks) {
+  pal::UnitOptions o;
+  o.name = "ls_unit";
+  o.lockstep = true;
+  o.log_level = "warn";
+  pal::Unit u(o);
+  std::vector<int64_t> at;
+  u.every(50.0, "t", [&](int64_t now) { at.push_back(now); });
+  std::thread th([&] { u.run(); });
+
+  pal::LcmNode sim;
+  pal::LockstepCoordinator coord(sim, {{"ls_unit"}, 0.2, 5.0, 5.0});
+  ASSERT_TRUE(coord.wait_for_participants([] { return false; }));
+  for (int64_t tick = 0; tick <= 10; ++tick) {
+    cleaning::sim_clock_t m{};
+    m.tick = tick;
+    m.sim_utime = tick * 10000;
+    m.tick_utime = 10000;
+    m.lockstep = true;
+    m.stopping = tick == 10;
+    ASSERT_TRUE(coord.tick(m, [] { return false; }));
+    // Lockstep: the tick's tasks have run before the coordinator goes on.
+    EXPECT_EQ(u.clock().now_us(), tick * 10000);
+  }
+  th.join();
+  // 50 Hz on 10 ms ticks: every other tick, from sim time 0 to 100 ms.
+  EXPECT_EQ(at, (std::vector<int64_t>{0, 20000, 40000, 60000, 80000, 100000}));
+}
