@@ -52,6 +52,8 @@ Unit::Unit(UnitOptions opt) : opt_(std::move(opt)) {
   health_->add_counter("lcm_handler_errors", [this] { return static_cast<double>(lcm_->handler_errors()); });
   health_->add_counter("lcm_publish_errors", [this] { return static_cast<double>(lcm_->publish_errors()); });
   install_stop_signals();
+  spdlog::info("{} starting: lcm {}, clock {}{}, pid {}", opt_.name, opt_.lcm_url, opt_.clock,
+               opt_.lockstep ? " (lockstep)" : "", getpid());
 }
 
 Unit::~Unit() = default;
@@ -96,8 +98,6 @@ void Unit::finish_run() {
 }
 
 int Unit::run() {
-  spdlog::info("{} starting: lcm {}, clock {}{}, pid {}", opt_.name, opt_.lcm_url, opt_.clock,
-               opt_.lockstep ? " (lockstep)" : "", getpid());
   if (health_->state() == "starting") health_->set_state("running");
   if (sim_) run_sim();
   else run_wall();

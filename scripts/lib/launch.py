@@ -191,7 +191,10 @@ def main(argv):
     signal.signal(signal.SIGINT, on_signal)
     signal.signal(signal.SIGTERM, on_signal)
 
-    logger = subprocess.Popen(["lcm-logger", f"--lcm-url={a.lcm_url}", "-f", "-q", os.path.join(out, "run.lcmlog")],
+    # The logger sees every message of a lockstep burst: give its socket a large buffer.
+    sep = "&" if "?" in a.lcm_url else "?"
+    logger_url = a.lcm_url if "recv_buf_size" in a.lcm_url else f"{a.lcm_url}{sep}recv_buf_size=4194304"
+    logger = subprocess.Popen(["lcm-logger", f"--lcm-url={logger_url}", "-f", "-q", os.path.join(out, "run.lcmlog")],
                               stdout=open(os.path.join(logs, "lcm-logger.log"), "wb"), stderr=subprocess.STDOUT,
                               start_new_session=True)
     mon = Monitor(a.lcm_url)

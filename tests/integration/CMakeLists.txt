@@ -1,0 +1,9 @@
+# End-to-end tests of the process set through scripts/launch, each pytest run in a
+# network namespace of its own.
+set(PY ${CMAKE_SOURCE_DIR}/.venv/bin/python)
+add_test(NAME launch_contract
+  COMMAND ${CMAKE_SOURCE_DIR}/scripts/netns-run ${PY} -m pytest -q -p no:cacheprovider
+          ${CMAKE_CURRENT_SOURCE_DIR}/test_launch.py
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+set_tests_properties(launch_contract PROPERTIES LABELS integration TIMEOUT 300
+  ENVIRONMENT "CLEANING_BUILD_DIR=${CMAKE_BINARY_DIR}")

@@ -1,0 +1,150 @@
+"""The run contract of scripts/launch: the whole process set starts, publishes HEALTH,
+stops within 2 s of SIGINT, reports a process that dies, and leaves a playable LCM log."""
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+
+sys.path.insert(0, os.path.dirname(__file__))
+import lcmlog  # noqa: E402
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+BUILD = os.environ.get("CLEANING_BUILD_DIR", os.path.join(ROOT, "build"))
+PY = os.path.join(ROOT, ".venv/bin/python")
+SCENARIO = os.environ.get("CLEANING_TEST_SCENARIO", os.path.join(ROOT, "config/scenarios/lab.yaml"))
+LAUNCH = [PY, os.path.join(ROOT, "scripts/lib/launch.py"), "--build-dir", BUILD, "--quiet", "--scenario", SCENARIO]
+PROCESSES = {"sim", "drive_flo", "drive_joh", "vision_server", "unix_host", "flo", "joh"}
+
+
+def run_launch(tmp_path, *args, timeout=120):
+    out = tmp_path / "run"
+    r = subprocess.run(LAUNCH + ["--out", str(out)] + list(args), capture_output=True, text=True, timeout=timeout)
+    report = json.loads((out / "report.json").read_text())
+    return r, report, out
+
+
+STARTED = []
+
+
+def start_launch(tmp_path, *args):
+    out = tmp_path / "run"
+    p = subprocess.Popen(LAUNCH + ["--out", str(out)] + list(args), stdout=subprocess.PIPE,
+                         stderr=subprocess.STDOUT, text=True)
+    STARTED.append(p)
+    return p, out
+
+
+def teardown_function(_):
+    # A failed test must not leave a process set running behind it.
+    while STARTED:
+        p = STARTED.pop()
+        if p.poll() is None:
+            p.send_signal(signal.SIGINT)
+            try:
+                p.wait(timeout=10)
+            except subprocess.TimeoutExpired:
+                p.kill()
+
+
+def wait_for_health(out, names, timeout=30):
+    """Waits until every named process has written its start-up line in its log."""
+    end = time.time() + timeout
+    while time.time() < end:
+        if all((out / "logs" / f"{n}.log").exists() and "starting" in (out / "logs" / f"{n}.log").read_text()
+               for n in names):
+            return True
+        time.sleep(0.2)
+    return False
+
+
+def test_lockstep_run_brings_up_every_process_and_logs_their_messages(tmp_path):
+    r, rep, out = run_launch(tmp_path, "--lockstep", "--duration", "20", "--seed", "7")
+    assert r.returncode == 0, r.stdout + r.stderr
+    assert set(rep["processes"]) == PROCESSES
+    for name, p in rep["processes"].items():
+        assert p["exit_status"] == 0, (name, p)
+        assert p["health_seen"], name
+        assert p["restarts"] == 0 and p["deaths"] == []
+        assert p["decode_errors"] == 0
+    assert abs(rep["sim_seconds"] - 20.0) < 1e-6
+    assert rep["seed"] == 7
+    assert rep["wall_seconds"] > 0
+    for k in ("scenario", "processes", "robots", "sim_seconds", "wall_seconds", "seed"):
+        assert k in rep
+    for n in PROCESSES:
+        assert (out / "logs" / f"{n}.log").stat().st_size > 0, n
+
+    cleaning = lcmlog.import_types(BUILD)
+    health_from, ticks = set(), 0
+    for ch, data, _ in lcmlog.events(str(out / "run.lcmlog")):
+        if ch == "HEALTH":
+            health_from.add(cleaning.health_t.decode(data).name)
+        elif ch == "SIM_CLOCK":
+            ticks += 1
+    assert health_from == PROCESSES
+    # 20 s at 100 Hz is ticks 0..2000; LCM over UDP may lose a few of a burst on the
+    # logger's socket (FACTS.md), so allow 1%.
+    assert ticks >= 1980, ticks
+
+
+def test_sigint_stops_everything_within_two_seconds(tmp_path):
+    p, out = start_launch(tmp_path, "--rtf", "1", "--duration", "600")
+    assert wait_for_health(out, PROCESSES), "processes did not start"
+    time.sleep(2.0)
+    t0 = time.monotonic()
+    p.send_signal(signal.SIGINT)
+    p.wait(timeout=30)
+    took = time.monotonic() - t0
+    rep = json.loads((out / "report.json").read_text())
+    assert rep["stop_seconds"] <= 2.0, rep["stop_seconds"]
+    assert took < 6.0
+    assert rep["ended_by"].startswith("signal")
+    for name, pr in rep["processes"].items():
+        assert pr["exit_status"] == 0, (name, pr)   # stopped cleanly, not killed
+        assert pr["last_state"] == "stopping", (name, pr)
+    assert 1.0 < rep["sim_seconds"] < 60.0
+
+
+def test_a_process_that_dies_is_reported_and_restarted(tmp_path):
+    p, out = start_launch(tmp_path, "--rtf", "1", "--duration", "600")
+    assert wait_for_health(out, PROCESSES)
+    time.sleep(1.0)
+    pid = int(subprocess.check_output(["pgrep", "-P", str(p.pid), "-f", "bin/joh --name joh"]).split()[0])
+    os.kill(pid, signal.SIGKILL)
+    time.sleep(2.0)
+    p.send_signal(signal.SIGINT)
+    text, _ = p.communicate(timeout=30)
+    rep = json.loads((out / "report.json").read_text())
+    joh = rep["processes"]["joh"]
+    assert joh["deaths"] == [-9], joh
+    assert joh["restarts"] == 1
+    assert "process joh died" in text
+    assert p.returncode == 1       # a run with a death does not end cleanly
+
+
+def test_undecodable_messages_are_counted_per_process(tmp_path):
+    p, out = start_launch(tmp_path, "--rtf", "1", "--duration", "600")
+    assert wait_for_health(out, PROCESSES)
+    import lcm
+    lc = lcm.LCM("udpm://239.255.76.67:7667?ttl=0")
+    for _ in range(3):
+        lc.publish("SIM_CLOCK", b"\x00garbage that is not a sim_clock_t")
+        time.sleep(0.05)
+    time.sleep(2.5)                 # a health period for the counts to be published
+    p.send_signal(signal.SIGINT)
+    p.wait(timeout=30)
+    rep = json.loads((out / "report.json").read_text())
+    for name in PROCESSES - {"sim"}:
+        assert rep["processes"][name]["decode_errors"] == 3, (name, rep["processes"][name])
+        assert rep["processes"][name]["exit_status"] == 0
+
+
+def test_bad_arguments_are_named(tmp_path):
+    r = subprocess.run(LAUNCH + ["--robots", "flo,bob"], capture_output=True, text=True)
+    assert r.returncode == 2 and "unknown robot 'bob'" in r.stderr
+    r = subprocess.run(LAUNCH + ["--scenario", "/nonexistent.yaml"], capture_output=True, text=True)
+    assert r.returncode == 2 and "/nonexistent.yaml: no such file" in r.stderr
+    r = subprocess.run(LAUNCH + ["--lockstep", "--rtf", "2"], capture_output=True, text=True)
+    assert r.returncode == 2
