@@ -7,3 +7,8 @@ add_test(NAME launch_contract
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 set_tests_properties(launch_contract PROPERTIES LABELS integration TIMEOUT 300
   ENVIRONMENT "CLEANING_BUILD_DIR=${CMAKE_BINARY_DIR}")
+
+add_test(NAME lcm_spy_finds_every_type
+  COMMAND ${CMAKE_SOURCE_DIR}/scripts/netns-run ${CMAKE_CURRENT_SOURCE_DIR}/lcm_spy_test.sh)
+set_tests_properties(lcm_spy_finds_every_type PROPERTIES LABELS integration TIMEOUT 60
+  ENVIRONMENT "CLEANING_BUILD_DIR=${CMAKE_BINARY_DIR}")
