@@ -1,2 +1,23 @@
-# unix_host parameters
-control_hz: 100
+# unix_host: the radio relay. Each robot has a link up (robot -> host) and down.
+seed: 1
+robots: [flo, joh]
+link:                     # defaults for every robot's link
+  bit_rate: 9600          # bit/s, like the radio modems of 1997
+  bits_per_byte: 10       # 8N1 serial framing
+  frame_overhead_bytes: 8
+  latency_s: 0.02
+  jitter_s: 0.005
+  loss: 0.0
+  reorder: 0.0
+  max_queue_bytes: 4096
+  max_message_bytes: 1024
+  drop: oldest            # when the queue is full: oldest or newest
+links:
+  flo: {}
+  joh: {}
+poll_hz: 100
+# Channels that cross a link: the vision server's results go down Joh's link.
+routes:
+  - {from: VISION_LITTER, robot: joh, dir: down, to: JOH/VISION_LITTER, latest: true}
+  - {from: VISION_FLO, robot: joh, dir: down, to: JOH/VISION_FLO, latest: true}
+  - {from: VISION_FREE_SPACE, robot: joh, dir: down, to: JOH/VISION_FREE_SPACE, latest: true}

@@ -79,8 +79,9 @@ std::string Params::where(const std::string& key) const {
 void Params::collect_keys(const YAML::Node& n, const std::string& prefix, std::vector<std::string>& out) const {
   for (auto it = n.begin(); it != n.end(); ++it) {
     const std::string k = prefix.empty() ? it->first.as<std::string>() : prefix + "." + it->first.as<std::string>();
-    if (read_.count(k)) continue;
-    // A key is read if any key below it was read: recurse into maps.
+    // A key is read if it or a key below it was asked for.
+    auto below = read_.lower_bound(k + ".");
+    if (read_.count(k) || (below != read_.end() && below->rfind(k + ".", 0) == 0)) continue;
     if (it->second.IsMap() && it->second.size() > 0) {
       collect_keys(it->second, k, out);
     } else {

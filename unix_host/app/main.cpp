@@ -1,13 +1,85 @@
-// `unix_host`: the UNIX host: radio relay between robots and the vision server
+// `unix_host`: the UNIX host of the original, relaying between the vision server and the
+// robots and between the robots, over a modelled radio link per robot.
 #include <spdlog/spdlog.h>
 
 #include "pal/unit/unit.hpp"
+#include "unix_host/radio/relay.hpp"
+
+namespace {
+
+unix_host::LinkConfig link_config(pal::Params& p, const std::string& key, unix_host::LinkConfig c) {
+  c.bit_rate = p.get<double>(key + ".bit_rate", c.bit_rate);
+  c.bits_per_byte = p.get<int>(key + ".bits_per_byte", c.bits_per_byte);
+  c.frame_overhead_bytes = p.get<int>(key + ".frame_overhead_bytes", c.frame_overhead_bytes);
+  c.latency_s = p.get<double>(key + ".latency_s", c.latency_s);
+  c.jitter_s = p.get<double>(key + ".jitter_s", c.jitter_s);
+  c.loss = p.get<double>(key + ".loss", c.loss);
+  c.reorder = p.get<double>(key + ".reorder", c.reorder);
+  c.reorder_delay_s = p.get<double>(key + ".reorder_delay_s", c.reorder_delay_s);
+  c.max_queue_bytes = p.get<int>(key + ".max_queue_bytes", c.max_queue_bytes);
+  c.max_message_bytes = p.get<int>(key + ".max_message_bytes", c.max_message_bytes);
+  const auto drop = p.get<std::string>(key + ".drop", c.drop == unix_host::LinkConfig::Drop::Oldest ? "oldest" : "newest");
+  if (drop != "oldest" && drop != "newest")
+    throw pal::Error("{}: key '{}.drop': expected oldest or newest, got '{}'", p.where(key + ".drop"), key, drop);
+  c.drop = drop == "oldest" ? unix_host::LinkConfig::Drop::Oldest : unix_host::LinkConfig::Drop::Newest;
+  return c;
+}
+
+std::vector<unix_host::Route> routes(pal::Params& p) {
+  std::vector<unix_host::Route> out;
+  const YAML::Node n = p.node("routes");
+  if (!n) return out;
+  if (!n.IsSequence()) throw pal::Error("{}: key 'routes': expected a list", p.where(n));
+  for (const auto& r : n) {
+    for (auto it = r.begin(); it != r.end(); ++it) {
+      const auto k = it->first.as<std::string>();
+      if (k != "from" && k != "robot" && k != "dir" && k != "to" && k != "latest")
+        throw pal::Error("{}: route: unknown key '{}' (known: from, robot, dir, to, latest)", p.where(it->first), k);
+    }
+    for (const char* k : {"from", "robot", "dir", "to"})
+      if (!r[k]) throw pal::Error("{}: route: missing key '{}'", p.where(r), k);
+    const auto dir = r["dir"].as<std::string>();
+    if (dir != "up" && dir != "down") throw pal::Error("{}: route: dir must be up or down, got '{}'", p.where(r["dir"]), dir);
+    out.push_back({r["from"].as<std::string>(), r["robot"].as<std::string>(), dir == "down", r["to"].as<std::string>(),
+                   r["latest"] ? r["latest"].as<bool>() : false});
+  }
+  return out;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
-  pal::UnitMain m("unix_host", "unix_host: the UNIX host: radio relay between robots and the vision server");
-
+  pal::UnitMain m("unix_host", "unix_host: radio relay between the robots and the vision server");
+  std::unique_ptr<unix_host::Relay> relay;
   return m.run(argc, argv, [&](pal::Unit& u) {
-    const double rate = u.params().get<double>("control_hz", 100.0);
-    u.every(rate, "control", [](int64_t) {});
+    auto& p = u.params();
+    const auto seed = p.get<uint64_t>("seed", 1);
+    const unix_host::LinkConfig defaults = link_config(p, "link", {});
+    std::map<std::string, unix_host::LinkConfig> robots;
+    for (const auto& r : p.get<std::vector<std::string>>("robots", {"flo", "joh"}))
+      robots[r] = link_config(p, "links." + r, defaults);
+    relay = std::make_unique<unix_host::Relay>(robots, routes(p), seed,
+        [&u](const std::string& ch, const std::vector<uint8_t>& d) {
+          u.lcm().publish_raw(ch, d.data(), static_cast<unsigned>(d.size()));
+        });
+    for (const auto& ch : relay->input_channels()) {
+      u.lcm().subscribe_raw(ch, [&u, &relay](const void* d, int size, const std::string& c, int64_t) {
+        for (const auto& e : relay->receive(c, static_cast<const uint8_t*>(d), static_cast<size_t>(size), u.clock().now_us()))
+          spdlog::warn("relay: channel '{}': {}; refused", e.channel, e.what);
+      }, 200);
+    }
+    u.every(p.get<double>("poll_hz", 100.0), "relay", [&relay](int64_t now) { relay->poll(now); });
+    u.health().add_counter("relay_errors", [&relay] { return static_cast<double>(relay->errors()); });
+    for (const auto& [name, l] : relay->links()) {
+      const unix_host::RadioLink* link = l.get();
+      u.health().add_counter(name + ".delivered", [link] { return static_cast<double>(link->stats().delivered); });
+      u.health().add_counter(name + ".lost", [link] { return static_cast<double>(link->stats().lost); });
+      u.health().add_counter(name + ".dropped", [link] { return static_cast<double>(link->stats().dropped_queue + link->stats().replaced); });
+      u.health().add_counter(name + ".refused", [link] { return static_cast<double>(link->stats().refused); });
+      u.health().add_counter(name + ".queued_bytes", [link] { return static_cast<double>(link->queued_bytes()); });
+      u.health().add_counter(name + ".mean_latency_s", [link] { return link->stats().mean_latency_s(); });
+      u.health().add_drops([link] { return link->stats().dropped_queue + link->stats().lost; });
+    }
+    spdlog::info("relaying {} channel(s) over {} link(s)", relay->input_channels().size(), relay->links().size());
   });
 }
