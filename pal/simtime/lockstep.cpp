@@ -39,10 +39,18 @@ void LockstepParticipant::ack(int64_t tick) {
   node_.publish(kAckChannel, a);
 }
 
+void LockstepParticipant::release() {
+  held_ = false;
+  if (ack_pending_) {
+    ack_pending_ = false;
+    ack(last_tick_);
+  }
+}
+
 void LockstepParticipant::handle(const cleaning::sim_clock_t& m) {
   if (m.tick <= last_tick_) {
     ++repeats_;
-    if (lockstep_ && m.tick == last_tick_) ack(m.tick);   // our ack was lost
+    if (lockstep_ && m.tick == last_tick_ && !ack_pending_) ack(m.tick);   // our ack was lost
     return;
   }
   if (last_tick_ >= 0 && m.tick > last_tick_ + 1) gaps_ += m.tick - last_tick_ - 1;
@@ -50,7 +58,10 @@ void LockstepParticipant::handle(const cleaning::sim_clock_t& m) {
   stopping_ = m.stopping;
   clock_.set(m.sim_utime);
   if (tick_fn_) tick_fn_(m);
-  if (lockstep_ && m.lockstep) ack(m.tick);
+  if (lockstep_ && m.lockstep) {
+    if (held_) ack_pending_ = true;
+    else ack(m.tick);
+  }
 }
 
 LockstepCoordinator::LockstepCoordinator(LcmNode& node, Options opt) : node_(node), opt_(std::move(opt)) {

@@ -35,6 +35,12 @@ class LockstepParticipant {
   void keep_registered(int64_t wall_us);
   void leave();
 
+  // A tick handler that must wait for something else (a CAN reply, say) before its
+  // tick is done calls hold(); the tick is acknowledged at release(), not before.
+  void hold() { held_ = true; }
+  void release();
+  bool held() const { return held_; }
+
   bool started() const { return last_tick_ >= 0; }
   bool stopping() const { return stopping_; }
   int64_t last_tick() const { return last_tick_; }
@@ -55,6 +61,8 @@ class LockstepParticipant {
   int64_t repeats_ = 0;
   int64_t gaps_ = 0;
   bool stopping_ = false;
+  bool held_ = false;
+  bool ack_pending_ = false;
 };
 
 // The sim's side.

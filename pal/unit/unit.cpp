@@ -68,6 +68,23 @@ void Unit::every(double rate_hz, std::string name, PeriodicTask::Fn fn) {
 }
 
 void Unit::stop() { stop_ = true; }
+
+void Unit::hold_tick() {
+  if (participant_) participant_->hold();
+}
+
+void Unit::release_tick() {
+  if (participant_) participant_->release();
+}
+
+void Unit::wait_and_handle(int timeout_ms) {
+  std::vector<pollfd> fds{{lcm_->fileno(), POLLIN, 0}, {stop_fd(), POLLIN, 0}};
+  for (const auto& w : fds_) fds.push_back({w.fd, POLLIN, 0});
+  if (poll(fds.data(), fds.size(), timeout_ms) <= 0) return;
+  if (fds[0].revents & POLLIN) lcm_->drain();
+  for (size_t i = 0; i < fds_.size(); ++i)
+    if (fds[i + 2].revents & (POLLIN | POLLERR | POLLHUP)) fds_[i].fn();
+}
 bool Unit::stopping() const { return stop_ || stop_requested(); }
 
 void Unit::publish_health() {
@@ -108,7 +125,6 @@ int Unit::run() {
 void Unit::run_wall() {
   tasks_.start(wall_->now_us());
   auto elapsed = [] { return monotonic_us(); };
-  pollfd fds[2] = {{lcm_->fileno(), POLLIN, 0}, {stop_fd(), POLLIN, 0}};
   while (!stopping()) {
     const int64_t now = wall_->now_us();
     tasks_.poll(now, elapsed);
@@ -116,7 +132,7 @@ void Unit::run_wall() {
     const int64_t next = std::min(tasks_.next_deadline_us(), next_health_us_);
     const int64_t wait_us = std::max<int64_t>(0, next - wall_->now_us());
     const int timeout_ms = static_cast<int>(std::min<int64_t>(wait_us / 1000, 100));
-    if (poll(fds, 2, timeout_ms) > 0 && (fds[0].revents & POLLIN)) lcm_->drain();
+    wait_and_handle(timeout_ms);
     if (wait_us < 1000 && wait_us > 0) wall_->sleep_until(next);
   }
 }
@@ -133,11 +149,10 @@ void Unit::run_sim() {
     for (auto& fn : tick_fns_) fn(m.tick, m.sim_utime);
     if (m.stopping) stop_ = true;
   });
-  pollfd fds[2] = {{lcm_->fileno(), POLLIN, 0}, {stop_fd(), POLLIN, 0}};
   while (!stopping()) {
     participant_->keep_registered(monotonic_us());
     service_health();
-    if (poll(fds, 2, 50) > 0 && (fds[0].revents & POLLIN)) lcm_->drain();
+    wait_and_handle(50);
   }
 }
 

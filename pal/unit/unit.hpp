@@ -59,6 +59,14 @@ class Unit {
   void on_stop(std::function<void()> fn) { stop_fns_.push_back(std::move(fn)); }
   // Called after each sim tick's tasks, before its acknowledgement (sim clock only).
   void on_tick(std::function<void(int64_t tick, int64_t sim_utime)> fn) { tick_fns_.push_back(std::move(fn)); }
+  // In lockstep, keeps the current tick from being acknowledged until release_tick():
+  // for work that completes after the tick's tasks (a CAN reply to this tick's SYNC).
+  // Outside lockstep both do nothing.
+  void hold_tick();
+  void release_tick();
+  // Extra file descriptors the loop waits on, with their handlers (a CAN socket).
+  void watch_fd(int fd, std::function<void()> on_readable) { fds_.push_back({fd, std::move(on_readable)}); }
+
   // Asks the loop to end (as SIGINT does).
   void stop();
   bool stopping() const;
@@ -75,6 +83,8 @@ class Unit {
  private:
   void run_wall();
   void run_sim();
+  // Waits up to timeout_ms on LCM, the stop signal and the watched fds; handles what is ready.
+  void wait_and_handle(int timeout_ms);
   void publish_health();
 
   UnitOptions opt_;
@@ -87,6 +97,11 @@ class Unit {
   TaskSet tasks_;
   std::vector<std::function<void()>> stop_fns_;
   std::vector<std::function<void(int64_t, int64_t)>> tick_fns_;
+  struct WatchedFd {
+    int fd;
+    std::function<void()> fn;
+  };
+  std::vector<WatchedFd> fds_;
   int64_t next_health_us_ = 0;
   bool stop_ = false;
   bool finished_ = false;

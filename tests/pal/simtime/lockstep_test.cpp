@@ -136,3 +136,37 @@ TEST(Lockstep, ALateParticipantJoinsARunningLockstep) {
   ASSERT_TRUE(c.tick(tick_msg(1), [] { return false; }));
   EXPECT_EQ(late.part.last_tick(), 1);
 }
+
+TEST(Lockstep, AHeldTickIsAcknowledgedOnlyAtRelease) {
+  pal::LcmNode sim, pnode;
+  pal::SimClock clock;
+  pal::LockstepParticipant part(pnode, "h", true, clock);
+  std::atomic<bool> quit{false}, release_now{false};
+  part.on_tick([&](const cleaning::sim_clock_t& m) {
+    if (m.tick == 1) part.hold();
+  });
+  std::thread th([&] {
+    while (!quit) {
+      part.keep_registered(pal::monotonic_us());
+      pnode.handle(5);
+      if (release_now && part.held()) part.release();
+    }
+  });
+  pal::LockstepCoordinator c(sim, {{"h"}, 0.05, 5.0, 5.0});
+  ASSERT_TRUE(c.wait_for_participants([] { return false; }));
+  ASSERT_TRUE(c.tick(tick_msg(0), [] { return false; }));
+  std::thread releaser([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    release_now = true;
+  });
+  const int64_t t0 = pal::monotonic_us();
+  ASSERT_TRUE(c.tick(tick_msg(1), [] { return false; }));
+  const double waited = static_cast<double>(pal::monotonic_us() - t0) * 1e-6;
+  EXPECT_GE(waited, 0.29);   // resends of tick 1 while held were not acknowledged
+  EXPECT_LT(waited, 1.0);
+  EXPECT_GE(c.resends(), 2);
+  ASSERT_TRUE(c.tick(tick_msg(2), [] { return false; }));
+  quit = true;
+  th.join();
+  releaser.join();
+}
