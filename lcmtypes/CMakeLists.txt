@@ -27,7 +27,8 @@ add_custom_target(lcmtypes_gen DEPENDS ${HPP} ${PY})
 
 add_library(lcmtypes INTERFACE)
 add_dependencies(lcmtypes lcmtypes_gen)
-target_include_directories(lcmtypes INTERFACE ${GEN}/cpp)
+# Generated code is not ours: SYSTEM keeps our warnings-as-errors off it.
+target_include_directories(lcmtypes SYSTEM INTERFACE ${GEN}/cpp)
 target_link_libraries(lcmtypes INTERFACE PkgConfig::LCM)
 
 # The jar lcm-spy needs to show every type (it finds them by fingerprint).

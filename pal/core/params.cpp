@@ -79,12 +79,15 @@ std::string Params::where(const std::string& key) const {
 void Params::collect_keys(const YAML::Node& n, const std::string& prefix, std::vector<std::string>& out) const {
   for (auto it = n.begin(); it != n.end(); ++it) {
     const std::string k = prefix.empty() ? it->first.as<std::string>() : prefix + "." + it->first.as<std::string>();
-    // A key is read if it or a key below it was asked for.
-    auto below = read_.lower_bound(k + ".");
-    if (read_.count(k) || (below != read_.end() && below->rfind(k + ".", 0) == 0)) continue;
+    if (read_.count(k)) continue;
     if (it->second.IsMap() && it->second.size() > 0) {
       collect_keys(it->second, k, out);
-    } else {
+      continue;
+    }
+    // An empty map (`flo: {}`) is read when a key below it was asked for.
+    auto below = read_.lower_bound(k + ".");
+    if (below != read_.end() && below->rfind(k + ".", 0) == 0) continue;
+    {
       const auto m = it->first.Mark();
       out.push_back(source_ + ":" + std::to_string(m.line + 1) + ": unknown key '" + k + "'");
     }

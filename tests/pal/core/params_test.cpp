@@ -103,3 +103,13 @@ TEST(Params, BadOverrides) {
   p.set_override("x=abc");
   EXPECT_TRUE(has(error_of([&] { p.get<double>("x", 0); }), "command line --set x: key 'x': expected a number, got 'abc'"));
 }
+
+TEST(Params, AnEmptyMapIsReadWhenAKeyBelowItIs) {
+  auto p = pal::Params::parse("links:\n  flo: {}\n  joh: {bit_rate: 1}\n  bob: {}\n", "e.yaml");
+  p.get<double>("links.flo.bit_rate", 9600);
+  p.get<double>("links.joh.bit_rate", 9600);
+  const auto e = error_of([&] { p.finish(); });
+  EXPECT_TRUE(has(e, "e.yaml:4: unknown key 'links.bob'")) << e;
+  EXPECT_FALSE(has(e, "unknown key 'links.flo'")) << e;
+  EXPECT_FALSE(has(e, "unknown key 'links.joh'")) << e;
+}
