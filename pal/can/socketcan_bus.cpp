@@ -114,7 +114,7 @@ bool SocketCanBus::send(const Frame& f, std::chrono::nanoseconds timeout) {
   if (f.error) cf.can_id = (f.id & CAN_ERR_MASK) | CAN_ERR_FLAG;
   cf.can_dlc = f.dlc > 8 ? 8 : f.dlc;
   if (!f.remote) std::memcpy(cf.data, f.data.data(), cf.can_dlc);
-  const io::Deadline deadline(timeout);
+  std::optional<io::Deadline> deadline;  // only computed when the buffer is full
   for (;;) {
     const ssize_t n = ::write(fd_.get(), &cf, sizeof cf);
     if (n == static_cast<ssize_t>(sizeof cf)) {
@@ -125,11 +125,12 @@ bool SocketCanBus::send(const Frame& f, std::chrono::nanoseconds timeout) {
     if (err == EINTR) continue;
     if (err == EAGAIN || err == ENOBUFS) {
       // ENOBUFS: the device queue is full; poll() does not signal when it drains, so nap.
-      if (deadline.poll_ms() == 0) {
+      if (!deadline) deadline.emplace(timeout);
+      if (deadline->poll_ms() == 0) {
         ++stats_.dropped;
         return false;
       }
-      if (err == EAGAIN) io::wait(fd_.get(), POLLOUT, deadline);
+      if (err == EAGAIN) io::wait(fd_.get(), POLLOUT, *deadline);
       else ::usleep(100);
       continue;
     }

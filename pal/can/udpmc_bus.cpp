@@ -161,7 +161,7 @@ bool UdpmcBus::send(const Frame& f, std::chrono::nanoseconds timeout) {
   std::vector<uint8_t> datagram;
   datagram.reserve(160);
   udpmc::encode(f, datagram);
-  const io::Deadline deadline(timeout);
+  std::optional<io::Deadline> deadline;  // only computed when the buffer is full
   for (;;) {
     const ssize_t n = ::send(tx_.get(), datagram.data(), datagram.size(), 0);
     if (n == static_cast<ssize_t>(datagram.size())) {
@@ -173,11 +173,12 @@ bool UdpmcBus::send(const Frame& f, std::chrono::nanoseconds timeout) {
     // ECONNREFUSED: an ICMP error from an earlier datagram; nothing is wrong with this one.
     if (err == ECONNREFUSED) continue;
     if (err == EAGAIN || err == ENOBUFS) {
-      if (deadline.poll_ms() == 0) {
+      if (!deadline) deadline.emplace(timeout);
+      if (deadline->poll_ms() == 0) {
         ++stats_.dropped;
         return false;
       }
-      if (err == EAGAIN) io::wait(tx_.get(), POLLOUT, deadline);
+      if (err == EAGAIN) io::wait(tx_.get(), POLLOUT, *deadline);
       else ::usleep(100);
       continue;
     }

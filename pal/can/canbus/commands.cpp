@@ -91,6 +91,9 @@ int stat(const StatOptions& o) {
   const auto end = t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(o.seconds));
   const auto interval = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(o.interval));
   auto next_report = t0 + interval;
+  const bool idle_limited = o.idle > 0;
+  const auto idle = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(o.idle));
+  auto last_frame = t0;
   uint64_t total = 0, window = 0, total_bits = 0, window_bits = 0;
   double first_stamp = 0, last_stamp = 0;
   auto report = [&](double span) {
@@ -112,14 +115,18 @@ int stat(const StatOptions& o) {
   while (!stop_requested && (o.count == 0 || total < o.count)) {
     const auto now = Clock::now();  // one clock read per batch: in user-mode Linux it is a system call
     if (limited && now >= end) break;
+    if (idle_limited && total > 0 && now >= last_frame + idle) break;
     if (now >= next_report) {
       report(std::chrono::duration<double>(interval).count());
       next_report += interval;
       continue;
     }
-    auto wait = std::min(next_report, limited ? end : next_report) - now;
+    auto until = std::min(next_report, limited ? end : next_report);
+    if (idle_limited && total > 0) until = std::min(until, last_frame + idle);
+    auto wait = until - now;
     if (auto f = bus->receive(std::chrono::duration_cast<std::chrono::nanoseconds>(wait))) {
       count(*f);
+      last_frame = Clock::now();
       // Drain what is queued without waiting or reading the clock.
       for (int k = 0; k < 4096 && (o.count == 0 || total < o.count); ++k) {
         auto more = bus->receive(std::chrono::nanoseconds(0));

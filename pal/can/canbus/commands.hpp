@@ -25,6 +25,7 @@ struct StatOptions {
   double seconds = 0;     // 0: until interrupted
   double interval = 1.0;  // seconds between rate lines
   uint64_t count = 0;     // stop once this many frames were counted (0: never)
+  double idle = 0;        // stop this long after the last frame (0: never)
   uint64_t bitrate = 500000;
 };
 

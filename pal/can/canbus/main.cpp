@@ -31,6 +31,8 @@ int main(int argc, char** argv) {
   st->add_option("--seconds", stat.seconds, "measure this long, then print the total (default: until Ctrl-C)");
   st->add_option("--interval", stat.interval, "seconds between rate lines")->check(CLI::PositiveNumber);
   st->add_option("-n,--count", stat.count, "stop once this many frames were counted");
+  st->add_option("--idle", stat.idle, "stop when no frame came for this many seconds (after the first)")
+      ->check(CLI::NonNegativeNumber);
   st->add_option("--bitrate", stat.bitrate, "bus bit rate for the load figure, bit/s")->check(CLI::PositiveNumber);
 
   canbus::GenOptions gen;

@@ -1,0 +1,73 @@
+// Test tool: our motor master on a pal_can bus, commanding fixed speeds once the robot is
+// ready, for the test where it brings up drives written on python canopen.
+#include <fmt/format.h>
+
+#include <CLI/CLI.hpp>
+#include <csignal>
+#include <iostream>
+
+#include "bus_runner.hpp"
+#include "robots/motor/master/motor_master.hpp"
+
+namespace {
+volatile std::sig_atomic_t g_stop = 0;
+void on_signal(int) { g_stop = 1; }
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace motor;
+  CLI::App app("motor_master_harness: the motor master on a CAN bus (test tool)");
+  std::string url = "udpmc:239.74.163.2:43113", robot = "flo";
+  double seconds = 10, left = 0, right = 0, tool = 0;
+  app.add_option("--bus", url, "pal_can bus URL");
+  app.add_option("--robot", robot, "flo or joh")->check(CLI::IsMember({"flo", "joh"}));
+  app.add_option("--seconds", seconds, "run time");
+  app.add_option("--left", left, "left wheel rad/s once ready");
+  app.add_option("--right", right, "right wheel rad/s once ready");
+  app.add_option("--tool", tool, "tool rad/s once ready");
+  CLI11_PARSE(app, argc, argv);
+
+  std::unique_ptr<pal::can::Bus> bus;
+  try {
+    bus = pal::can::open(url);
+  } catch (const std::exception& e) {
+    std::cerr << "motor_master_harness: " << e.what() << "\n";
+    return 2;
+  }
+  std::signal(SIGTERM, on_signal);
+  std::signal(SIGINT, on_signal);
+  master::MotorMaster m(master::default_master_config(robot), [&](const pal::can::Frame& f) { bus->send(f); });
+  const canopen::Time t0 = testing::steady_now();
+  m.start(t0);
+  bool was_ready = false;
+  canopen::Time last_print = t0;
+  testing::run_loop(
+      {{bus.get(), [&](const pal::can::Frame& f, canopen::Time now) { m.on_frame(f, now); }}},
+      std::chrono::milliseconds(1),
+      [&](canopen::Time now) {
+        m.update(now);
+        if (m.ready()) {
+          if (!was_ready) std::cout << fmt::format("ready after {:.3f} s", canopen::to_seconds(now - t0)) << std::endl;
+          m.command_wheels(left, right);
+          m.command_tool(tool);
+        }
+        was_ready = m.ready();
+        if (now - last_print >= std::chrono::milliseconds(500)) {
+          last_print = now;
+          std::cout << fmt::format("t={:.3f} ready={} reason=\"{}\"", canopen::to_seconds(now - t0), m.ready(),
+                                   m.health().reason)
+                    << std::endl;
+        }
+      },
+      canopen::from_seconds(seconds), [] { return g_stop != 0; });
+  const auto& h = m.health();
+  const auto o = m.odometry();
+  std::cout << fmt::format("final ready={} left={:.4f} right={:.4f} x={:.4f} theta={:.4f} malformed={} unknown={}",
+                           h.ready, m.wheel(master::Role::LeftWheel).velocity, m.wheel(master::Role::RightWheel).velocity,
+                           o.pose.x, o.pose.theta, h.malformed, h.unknown_cob)
+            << std::endl;
+  for (const auto& d : h.drives)
+    std::cout << fmt::format("drive node={} phase=\"{}\" bringups={} reason=\"{}\"\n", d.node,
+                             master::phase_name(d.phase), d.bringups, d.reason);
+  return h.ready ? 0 : 1;
+}
