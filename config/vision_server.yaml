@@ -1,2 +1,41 @@
-# vision_server parameters
-control_hz: 100
+# vision_server parameters (paper section 2.2). Relative paths are relative to this file.
+robot: joh                      # frames from CAMERA_JOH, model from CAMERA_MODEL_JOH
+isa: best                       # SAD kernels: best, scalar, sse2, avx2
+max_templates: 20000            # over all clients
+
+free_space:
+  calibration: vision/free_space_joh.yaml   # written by scripts/calibrate-vision
+  min_texture: 3.0              # grey levels: flatter cells are not carpet (bare carpet: >= 3.5)
+  # threshold: 1.3              # overrides the calibration's
+
+litter:                         # the interest operator over the normalised grid
+  sigma_cells: 1.0
+  min_strength: 0.25
+  max_radius_cells: 3
+  min_intensity: 95             # mean grey around a candidate, at the calibration's light: litter is pale, so
+                                # a pile leaves it at or above the carpet's (~100); dark objects (a book) fall below
+  max_intensity: 255
+  max_range_m: 4.0
+  max_candidates: 10
+
+flo:                            # tracking Flo's marker (on its top)
+  marker: {length_m: 0.36, width_m: 0.30, height_m: 0.33}
+  template_size: 8
+  search_radius: 8
+  patch_m: 0.05
+  lost_after_frames: 5
+  max_rms_px: 2.5
+  max_guess_distance_m: 0.8
+  find_anywhere: false          # look for Flo in every frame without a track request
+
+calibration:                    # --calibrate mode
+  cols: 16
+  rows: 12
+  template_size: 16
+  magnification: 1
+  search_radius: 2
+  carpet_templates: 4
+  frames: 40
+  every: 3
+  degree: 4
+  sigmas: 4.0

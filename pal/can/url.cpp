@@ -10,7 +10,8 @@ namespace pal::can {
 namespace {
 
 constexpr std::string_view kForms =
-    "valid forms: socketcan:IFACE, udpmc, udpmc:GROUP, udpmc:GROUP:PORT, auto, auto:IFACE";
+    "valid forms: socketcan:IFACE, udpmc, udpmc:GROUP, udpmc:GROUP:PORT, auto, auto:IFACE, "
+    "auto:IFACE:GROUP:PORT";
 
 [[noreturn]] void fail(std::string_view url, std::string_view what) {
   throw UrlError(fmt::format("CAN URL '{}': {} ({})", url, what, kForms));
@@ -74,9 +75,22 @@ Url parse_url(std::string_view text) {
     check_iface(text, rest);
     url.iface = rest;
   } else if (scheme == "auto") {
+    // auto:IFACE[:GROUP:PORT]: the udpmc fallback may be given, so that two robots whose
+    // interfaces are missing do not end up on the same udpmc bus.
     url.kind = Url::Kind::automatic;
-    if (has_rest) check_iface(text, rest);
-    url.iface = has_rest ? std::string(rest) : std::string(kDefaultAutoInterface);
+    const auto c2 = has_rest ? rest.find(':') : std::string_view::npos;
+    const std::string_view iface = has_rest ? rest.substr(0, c2) : kDefaultAutoInterface;
+    check_iface(text, iface);
+    url.iface = iface;
+    if (c2 != std::string_view::npos) {
+      const std::string_view fb = rest.substr(c2 + 1);
+      const auto c3 = fb.find(':');
+      if (c3 == std::string_view::npos) fail(text, "auto's udpmc fallback needs GROUP:PORT");
+      url.group = check_group(text, fb.substr(0, c3));
+      const std::string_view port = fb.substr(c3 + 1);
+      if (port.find(':') != std::string_view::npos) fail(text, "too many ':' fields after auto");
+      url.port = check_port(text, port);
+    }
   } else if (scheme == "udpmc") {
     url.kind = Url::Kind::udpmc;
     if (has_rest) {
@@ -98,7 +112,9 @@ Url parse_url(std::string_view text) {
 std::string to_string(const Url& url) {
   switch (url.kind) {
     case Url::Kind::socketcan: return "socketcan:" + url.iface;
-    case Url::Kind::automatic: return "auto:" + url.iface;
+    case Url::Kind::automatic:
+      if (url.group == kDefaultUdpmcGroup && url.port == kDefaultUdpmcPort) return "auto:" + url.iface;
+      return fmt::format("auto:{}:{}:{}", url.iface, url.group, url.port);
     case Url::Kind::udpmc: break;
   }
   return fmt::format("udpmc:{}:{}", url.group, url.port);

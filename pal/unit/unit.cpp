@@ -133,6 +133,7 @@ void Unit::run_wall() {
     const int64_t wait_us = std::max<int64_t>(0, next - wall_->now_us());
     const int timeout_ms = static_cast<int>(std::min<int64_t>(wait_us / 1000, 100));
     wait_and_handle(timeout_ms);
+    for (auto& fn : poll_fns_) fn();
     if (wait_us < 1000 && wait_us > 0) wall_->sleep_until(next);
   }
 }
@@ -152,7 +153,8 @@ void Unit::run_sim() {
   while (!stopping()) {
     participant_->keep_registered(monotonic_us());
     service_health();
-    wait_and_handle(50);
+    wait_and_handle(poll_fns_.empty() ? 50 : 5);
+    for (auto& fn : poll_fns_) fn();
   }
 }
 

@@ -67,6 +67,10 @@ class Unit {
   // Extra file descriptors the loop waits on, with their handlers (a CAN socket).
   void watch_fd(int fd, std::function<void()> on_readable) { fds_.push_back({fd, std::move(on_readable)}); }
 
+  // Called after every wait of the loop (at least every 50 ms): for wall-clock timeouts.
+  void on_poll(std::function<void()> fn) { poll_fns_.push_back(std::move(fn)); }
+  bool lockstep() const { return opt_.lockstep; }
+
   // Asks the loop to end (as SIGINT does).
   void stop();
   bool stopping() const;
@@ -102,6 +106,7 @@ class Unit {
     std::function<void()> fn;
   };
   std::vector<WatchedFd> fds_;
+  std::vector<std::function<void()>> poll_fns_;
   int64_t next_health_us_ = 0;
   bool stop_ = false;
   bool finished_ = false;

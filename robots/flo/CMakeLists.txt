@@ -1,1 +1,1 @@
-cleaning_executable(flo SOURCES main.cpp DEPS pal_unit)
+cleaning_executable(flo SOURCES main.cpp DEPS pal_unit robot_base)

@@ -1,1 +1,1 @@
-cleaning_executable(joh SOURCES main.cpp DEPS pal_unit)
+cleaning_executable(joh SOURCES main.cpp DEPS pal_unit robot_base)

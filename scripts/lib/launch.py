@@ -56,7 +56,7 @@ def can_url(mode, robot):
         return f"socketcan:{iface}"
     if mode == "udpmc":
         return f"udpmc:239.74.163.2:{port}"
-    return f"auto:{iface}:udpmc:239.74.163.2:{port}"
+    return f"auto:{iface}:239.74.163.2:{port}"   # SocketCAN if the interface exists, else this udpmc bus
 
 
 class Proc:
@@ -170,7 +170,8 @@ def main(argv):
     participants = [p.name for p in procs]
     sim_argv = [os.path.join(bindir, "sim"), "--name", "sim"] + common + [
         "--scenario", os.path.abspath(a.scenario), "--seed", str(a.seed), "--duration", str(a.duration),
-        "--robots", ",".join(a.robots)]
+        "--robots", ",".join(a.robots), "--map", os.path.join(out, "map.png"),
+        "--metrics-out", os.path.join(out, "sim_metrics.json")]
     sim_argv += (["--lockstep", "--participants", ",".join(participants)] if lockstep else ["--rtf", str(rtf)])
     sim = Proc("sim", sim_argv, logs, False)
 
@@ -215,11 +216,18 @@ def main(argv):
         if rc is not None:
             ended_by = "duration" if rc == 0 else f"sim exited with status {rc}"
             break
+        if ended_by:
+            break
         for p in procs:
             rc = p.poll()
             if rc is not None and p.popen is None:
                 p.deaths.append(rc)
                 say(f"process {p.name} died (exit status {rc}); see {os.path.relpath(logs, os.getcwd())}/{p.name}.log")
+                if rc == 2:
+                    # Status 2 is a bad argument or configuration: a restart would fail the same way.
+                    say(f"{p.name} refused its configuration: {last_error(p)}")
+                    ended_by = f"{p.name} refused its configuration"
+                    break
                 if p.restarts < a.max_restarts:
                     p.restarts += 1
                     say(f"restarting {p.name} ({p.restarts}/{a.max_restarts})")
@@ -293,11 +301,24 @@ def main(argv):
             "health_seen": h is not None,
             "overruns": h.overruns if h else None,
         }
-    if mon.metrics is not None:
+    # The sim's own final measurements (written at its end) are exact; the last
+    # SIM_METRICS seen over LCM stands in when the sim did not get to write them.
+    sim_metrics = os.path.join(out, "sim_metrics.json")
+    if os.path.exists(sim_metrics):
+        with open(sim_metrics) as f:
+            sm = json.load(f)
+        report["litter"] = sm["litter"]
+        report["piles"] = sm["piles"]
+        report["state_hash"] = sm["state_hash"]
+        for name, rm in sm.get("robots", {}).items():
+            report["robots"].setdefault(name, {}).update(rm)
+    elif mon.metrics is not None:
         report["litter"] = metrics_dict(mon.metrics)
         for rm in mon.metrics.robots:
             report["robots"].setdefault(rm.name, {}).update(
                 {"distance_m": rm.distance_m, "collisions": rm.collisions, "coverage_m2": rm.coverage_m2})
+    if os.path.exists(os.path.join(out, "map.png")):
+        report["map"] = "map.png"
     for r in a.robots:
         report["robots"].setdefault(r, {})
     with open(os.path.join(out, "report.json"), "w") as f:
@@ -315,6 +336,16 @@ def main(argv):
         say(f"processes that did not end cleanly: {', '.join(bad)}")
         return 1
     return 0 if ended_by in ("duration",) or (ended_by or "").startswith("signal") else 1
+
+
+def last_error(p):
+    """The error line a process printed before it exited, for the terminal."""
+    try:
+        with open(os.path.join(p.log_dir, f"{p.name}.log"), errors="replace") as f:
+            lines = [l.strip() for l in f if ": error: " in l]
+        return lines[-1] if lines else "(no error line in its log)"
+    except OSError:
+        return "(no log)"
 
 
 def progress(mon, procs, wall):

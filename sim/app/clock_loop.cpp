@@ -8,7 +8,7 @@
 #include "pal/core/clock.hpp"
 #include "pal/core/error.hpp"
 
-namespace sim {
+namespace sim_app {
 
 ClockLoop::ClockLoop(pal::Unit& unit, ClockLoopOptions opt)
     : unit_(unit),
@@ -62,4 +62,4 @@ ClockLoopResult ClockLoop::run(const StepFn& step) {
   return res;
 }
 
-}  // namespace sim
+}  // namespace sim_app

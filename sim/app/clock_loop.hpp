@@ -9,7 +9,7 @@
 #include "pal/simtime/lockstep.hpp"
 #include "pal/unit/unit.hpp"
 
-namespace sim {
+namespace sim_app {
 
 struct ClockLoopOptions {
   double tick_hz = 100.0;          // lockstep tick = the robots' control period
@@ -45,4 +45,4 @@ class ClockLoop {
   pal::TaskStats stats_;
 };
 
-}  // namespace sim
+}  // namespace sim_app

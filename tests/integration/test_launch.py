@@ -148,3 +148,22 @@ def test_bad_arguments_are_named(tmp_path):
     assert r.returncode == 2 and "/nonexistent.yaml: no such file" in r.stderr
     r = subprocess.run(LAUNCH + ["--lockstep", "--rtf", "2"], capture_output=True, text=True)
     assert r.returncode == 2
+
+
+def test_a_configuration_error_stops_the_run_at_once_and_is_named(tmp_path):
+    import shutil
+    conf = tmp_path / "config"
+    shutil.copytree(os.path.join(ROOT, "config"), conf)
+    with open(conf / "flo.yaml", "a") as f:
+        f.write("control_hzz: 50\n")
+    env = dict(os.environ, CLEANING_CONFIG_DIR=str(conf))
+    t0 = time.monotonic()
+    r = subprocess.run(LAUNCH + ["--out", str(tmp_path / "run"), "--lockstep", "--duration", "20"],
+                       capture_output=True, text=True, timeout=120, env=env)
+    assert time.monotonic() - t0 < 20
+    assert r.returncode == 1
+    assert "flo refused its configuration" in r.stdout
+    assert "flo.yaml:" in r.stdout and "unknown key 'control_hzz'" in r.stdout
+    rep = json.loads((tmp_path / "run" / "report.json").read_text())
+    assert rep["processes"]["flo"]["deaths"] == [2]
+    assert rep["processes"]["flo"]["restarts"] == 0

@@ -10,3 +10,4 @@ cleaning_test(vision_sensing_tests
   LABEL unit)
 
 add_subdirectory(accuracy)
+add_subdirectory(app)

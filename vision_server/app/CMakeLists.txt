@@ -1,1 +1,1 @@
-cleaning_executable(vision_server SOURCES main.cpp DEPS pal_unit)
+cleaning_executable(vision_server SOURCES main.cpp DEPS vision_server_core pal_unit)

@@ -76,7 +76,7 @@ Role parse_role(const YAML::Node& v, const std::string& where) {
 
 }  // namespace
 
-MasterConfig parse_master_config(const YAML::Node& n, const std::string& where) {
+MasterConfig parse_master_config(const YAML::Node& n, const std::string& where, MasterConfig base) {
   if (!n.IsMap()) throw std::invalid_argument(fmt::format("{}:{}: motor_bus must be a map", where, n.Mark().line + 1));
   check_keys(n,
              {"master_id", "sync_period_us", "heartbeat_ms", "drive_heartbeat_ms", "heartbeat_timeout_factor",
@@ -85,7 +85,7 @@ MasterConfig parse_master_config(const YAML::Node& n, const std::string& where) 
               "odometry_variance_per_metre", "acceleration", "deceleration", "quick_stop_deceleration",
               "max_wheel_velocity", "max_tool_velocity", "nodes"},
              where);
-  MasterConfig c;
+  MasterConfig c = std::move(base);
   int id = c.master_id;
   read(n, "master_id", where, id, 1, 127);
   c.master_id = static_cast<canopen::NodeId>(id);
@@ -116,6 +116,7 @@ MasterConfig parse_master_config(const YAML::Node& n, const std::string& where) 
   if (const YAML::Node list = n["nodes"]) {
     if (!list.IsSequence())
       throw std::invalid_argument(fmt::format("{} must be a list", at(list, where, "nodes")));
+    c.nodes.clear();
     for (const YAML::Node& e : list) {
       check_keys(e, {"id", "role", "name", "counts_per_rev", "required"}, where);
       if (!e["id"] || !e["role"])

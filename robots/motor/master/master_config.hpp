@@ -55,7 +55,8 @@ MasterConfig default_master_config(const std::string& robot);
 
 // Parses a `motor_bus:` map; unknown keys and bad values throw std::invalid_argument naming
 // `where` (a file name), the line and the key.
-MasterConfig parse_master_config(const YAML::Node& node, const std::string& where);
+// Keys not given keep their values in `base` (a `nodes` list replaces base's nodes).
+MasterConfig parse_master_config(const YAML::Node& node, const std::string& where, MasterConfig base = {});
 MasterConfig load_master_config(const std::string& path);  // the file's `motor_bus` key
 // Checks the cross-field rules (two wheels, unique ids, positive geometry).
 void validate(const MasterConfig& c, const std::string& where);

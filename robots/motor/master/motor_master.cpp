@@ -120,6 +120,19 @@ void MotorMaster::update(Time now) {
   }
 }
 
+std::string MotorMaster::unsettled_reason() const {
+  for (size_t i = 0; i < drives_.size(); ++i) {
+    const auto& d = *drives_[i];
+    if (i < owed_replies_.size() && owed_replies_[i] && d.replies() < owed_replies_[i])
+      return fmt::format("node {}: a reply ({})", d.spec().id, phase_name(d.health().phase));
+    // TPDOs are owed only by a drive whose heartbeat says it is operational: one that was
+    // started in this very cycle answers too, but after the tick (the next cycle sees it).
+    if (d.expects_tpdos() && d.health().nmt == canopen::NmtState::Operational && !d.cycle_complete())
+      return fmt::format("node {}: TPDOs ({})", d.spec().id, phase_name(d.health().phase));
+  }
+  return "";
+}
+
 void MotorMaster::run_cycle(Time now) {
   // Travel reported by only one wheel in the last cycle still counts.
   if (track_[0].fresh || track_[1].fresh) {
@@ -139,6 +152,9 @@ void MotorMaster::run_cycle(Time now) {
     if (auto f = d->rpdo(go ? target : 0, now)) send_(*f);
     d->new_cycle();
   }
+  owed_replies_.assign(drives_.size(), 0);
+  for (size_t i = 0; i < drives_.size(); ++i)
+    if (drives_[i]->awaiting_reply()) owed_replies_[i] = drives_[i]->replies() + 1;
   send_(canopen::encode_sync());
   ++health_.syncs_sent;
   ++cycle_.cycle;

@@ -63,6 +63,13 @@ class MotorMaster {
   const MasterHealth& health() const { return health_; }
   bool ready() const { return health_.ready; }
   const CycleTiming& last_cycle() const { return cycle_; }
+  // Lockstep: true once every answer owed for the cycle whose SYNC was just sent is in:
+  // the TPDOs of that SYNC, and the replies to requests sent before it. A controller
+  // acknowledges its sim tick only then, so each tick sees the same frames on every run
+  // (requests sent after the SYNC are answered in the next cycle, before its TPDOs).
+  bool cycle_settled() const { return unsettled_reason().empty(); }
+  // What the cycle still waits for ("" when settled), for logs.
+  std::string unsettled_reason() const;
   const MasterConfig& config() const { return config_; }
   // Called once per completed cycle (all TPDOs of the expected nodes in).
   void set_cycle_observer(std::function<void(const CycleTiming&)> f) { cycle_observer_ = std::move(f); }
@@ -99,6 +106,7 @@ class MotorMaster {
     bool fresh = false;
   };
   std::array<WheelTrack, 2> track_{};
+  std::vector<uint64_t> owed_replies_;  // per drive: replies() needed to settle the cycle
 };
 
 }  // namespace motor::master

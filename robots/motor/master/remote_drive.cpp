@@ -137,6 +137,7 @@ void RemoteDrive::on_heartbeat(canopen::NmtState s, Time now) {
   health_.last_heartbeat = now;
   if (s == canopen::NmtState::BootUp) {
     // A (re)booted node: configure it, whatever we thought it was doing.
+    ++replies_;
     ++epoch_;
     position_.reset();
     have_statusword_ = false;
@@ -177,6 +178,7 @@ void RemoteDrive::on_sdo_response(const pal::can::Frame& f, Time now) {
   if (health_.phase != Phase::Configuring) return;
   auto out = sdo_.on_response(f);
   if (!out) return;
+  ++replies_;
   if (!out->ok) return fail(now, out->error);
   if (steps_[step_].upload && steps_[step_].index == 0x1000 && (out->value & 0xFFFF) != 0x0192)
     return fail(now, fmt::format("device type 0x{:08X} is not a CiA 402 drive", out->value));

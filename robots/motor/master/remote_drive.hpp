@@ -35,6 +35,10 @@ class RemoteDrive {
   void new_cycle() { tpdo_mask_ = 0; }
   bool cycle_complete() const { return tpdo_mask_ == 0x3; }
   bool expects_tpdos() const;
+  // Lockstep bookkeeping: whether an answer is owed to something sent to this node (an
+  // SDO request, or a reset awaiting its boot-up), and how many answers have come.
+  bool awaiting_reply() const { return sdo_.busy() || health_.phase == Phase::WaitBootUp; }
+  uint64_t replies() const { return replies_; }
 
   const NodeSpec& spec() const { return spec_; }
   const DriveHealth& health() const { return health_; }
@@ -74,6 +78,7 @@ class RemoteDrive {
   uint64_t position_samples_ = 0;
   uint32_t epoch_ = 0;
   uint8_t tpdo_mask_ = 0;
+  uint64_t replies_ = 0;
 };
 
 }  // namespace motor::master

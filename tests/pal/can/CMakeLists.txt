@@ -33,6 +33,10 @@ function(can_pytest file label runner_args)
                      ${can_tests}/${file}::${fn})
     set_tests_properties(${name} PROPERTIES LABELS ${label} TIMEOUT 200
       ENVIRONMENT "CANBUS=$<TARGET_FILE:canbus>;PYTHONDONTWRITEBYTECODE=1")
+    # Rate tests measure the machine as well as the code: run them alone.
+    if(fn MATCHES "per_second")
+      set_tests_properties(${name} PROPERTIES RUN_SERIAL TRUE)
+    endif()
   endforeach()
 endfunction()
 

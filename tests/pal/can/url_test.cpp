@@ -39,6 +39,16 @@ TEST(CanUrl, AutoDefaultsToVcan0) {
   EXPECT_EQ(parse_url("auto:can1").iface, "can1");
 }
 
+TEST(CanUrl, AutoCanNameItsUdpmcFallback) {
+  const Url u = parse_url("auto:vcan1:239.74.163.2:43114");
+  EXPECT_EQ(u.kind, Url::Kind::automatic);
+  EXPECT_EQ(u.iface, "vcan1");
+  EXPECT_EQ(u.group, "239.74.163.2");
+  EXPECT_EQ(u.port, 43114);
+  EXPECT_EQ(to_string(u), "auto:vcan1:239.74.163.2:43114");
+  EXPECT_EQ(to_string(parse_url("auto:vcan0")), "auto:vcan0");
+}
+
 struct BadUrl {
   const char* text;
   const char* says;
@@ -70,6 +80,9 @@ INSTANTIATE_TEST_SUITE_P(
                       BadUrl{"socketcan:a/b", "contains '/'"},
                       BadUrl{"socketcan:vcan0:1", "contains ':'"},
                       BadUrl{"auto:", "the interface name is empty"},
+                      BadUrl{"auto:vcan0:239.74.163.2", "fallback needs GROUP:PORT"},
+                      BadUrl{"auto:vcan0:10.0.0.1:43113", "is not a multicast address"},
+                      BadUrl{"auto:vcan0:239.74.163.2:1:2", "too many ':' fields"},
                       BadUrl{"udpmc:", "the multicast group is empty"},
                       BadUrl{"udpmc::43113", "the multicast group is empty"},
                       BadUrl{"udpmc:239.74.163", "is not an IPv4 address"},

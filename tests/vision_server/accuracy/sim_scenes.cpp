@@ -4,6 +4,8 @@
 
 #include <fmt/format.h>
 
+#include "vision_server/server/texture.hpp"
+
 namespace cleaning::vision::simscene {
 
 std::string scenario_yaml(const SceneSpec& s) {
@@ -49,6 +51,25 @@ std::unique_ptr<sim::World> make_world(const SceneSpec& s) {
   return std::make_unique<sim::World>(std::move(sc));
 }
 
+std::unique_ptr<sim::World> lab_world(const std::string& scenario, double x, double y, double heading_deg, uint64_t seed) {
+  sim::Scenario sc = sim::loadScenario(std::string(CLEANING_SOURCE_DIR) + "/config/scenarios/" + scenario + ".yaml");
+  sc.seed = seed;
+  sc.people.clear();
+  sc.doors.clear();
+  sc.litter = sim::LitterSpec{};
+  sc.litter.seed = seed;
+  sc.lighting = sim::LightingSpec{};
+  std::erase_if(sc.robots, [](const sim::RobotSpec& r) { return r.name != "joh"; });
+  sc.robots.at(0).pose = {x, y, heading_deg * M_PI / 180};
+  return std::make_unique<sim::World>(std::move(sc));
+}
+
+cv::Mat render(sim::World& w, int robot) {
+  cv::Mat img;
+  w.renderCamera(robot, img);
+  return img;
+}
+
 CameraModel camera_of(const sim::World& w, int robot) {
   const sim::CameraModel& m = w.cameraModel(robot);
   CameraModel c;
@@ -74,6 +95,39 @@ Pose relative_pose(const sim::World& w, int self, int other) {
   const sim::Pose2& b = t.robots[static_cast<std::size_t>(other)].pose;
   const Eigen::Vector2d r = to_robot(w, self, b.x, b.y);
   return {r.x(), r.y(), std::remainder(b.theta - a.theta, 2 * M_PI)};
+}
+
+SceneSpec bare_carpet_room(uint64_t seed) {
+  SceneSpec s;
+  s.name = "bare_carpet";
+  s.seed = seed;
+  // The camera sees the floor to about 18 m ahead: a room wide enough that no wall is in view.
+  s.room_w = s.room_h = 44;
+  s.joh_x = s.joh_y = 22;
+  s.joh_heading_deg = 0;
+  return s;
+}
+
+FreeSpaceCalibration calibrate_in_sim(const SceneSpec& scene, const CalibratorConfig& config, std::vector<float>* textures) {
+  auto w = make_world(scene);
+  const int joh = w->robotIndex("joh");
+  const sim::CameraModel& cm = w->cameraModel(joh);
+  Calibrator cal(config, cm.width, cm.height);
+  w->setWheelCommand(joh, 2.0, 3.0);  // a slow left arc: the carpet under the camera changes
+  cv::Mat img;
+  const double dt = 1.0 / cm.fps;
+  for (int i = 0; !cal.done(); ++i) {
+    if (i > 0) w->advance(dt);
+    w->renderCamera(joh, img);
+    const int before = cal.collected();
+    cal.add(GrayView::of(img));
+    if (textures && cal.collected() > before) {
+      const CarpetGrid grid(config.grid, cm.width, cm.height);
+      const cv::Mat1f t = cell_texture(GrayView::of(img), grid.geometry(), config.grid.template_size);
+      textures->insert(textures->end(), t.begin(), t.end());
+    }
+  }
+  return cal.finish();
 }
 
 }  // namespace cleaning::vision::simscene

@@ -11,6 +11,7 @@
 
 #include "sim/world/world.hpp"
 #include "vision_server/sensing/camera_model.hpp"
+#include "vision_server/server/calibrator.hpp"
 
 namespace cleaning::vision::simscene {
 
@@ -39,6 +40,11 @@ struct SceneSpec {
 
 std::string scenario_yaml(const SceneSpec& s);
 std::unique_ptr<sim::World> make_world(const SceneSpec& s);
+// config/scenarios/<name>.yaml with only Joh, at `joh` (world metres, degrees), and
+// without people, doors and litter: the static laboratory as the free-space truth knows it.
+std::unique_ptr<sim::World> lab_world(const std::string& scenario, double x, double y, double heading_deg, uint64_t seed);
+// The image of the sim camera of robot `robot` now.
+cv::Mat render(sim::World& w, int robot);
 
 // The sim's camera model as the vision server's (same numbers, as published on CAMERA_MODEL_JOH).
 CameraModel camera_of(const sim::World& w, int robot);
@@ -50,5 +56,14 @@ struct Pose {
 Pose relative_pose(const sim::World& w, int self, int other);
 // A world point in the frame of robot `self`.
 Eigen::Vector2d to_robot(const sim::World& w, int self, double x, double y);
+
+// A large bare room (only carpet in view, out to the horizon) for calibration.
+SceneSpec bare_carpet_room(uint64_t seed);
+// Drives Joh on a slow arc in `scene` and feeds its camera frames (30 Hz) to a
+// Calibrator until it is done; returns the calibration. The frames are a pure
+// function of the scene and its seed.
+// `textures` (if given) receives every cell's texture (texture.hpp) in the sampled frames.
+FreeSpaceCalibration calibrate_in_sim(const SceneSpec& scene, const CalibratorConfig& config,
+                                      std::vector<float>* textures = nullptr);
 
 }  // namespace cleaning::vision::simscene

@@ -1,0 +1,114 @@
+#pragma once
+// Private state of World, shared by world*.cpp. Not part of the library's interface.
+#include <ode/ode.h>
+
+#include <deque>
+#include <map>
+#include <memory>
+#include <mrpt/random/RandomGenerators.h>
+#include <optional>
+
+#include "sim/world/camera/renderer.hpp"
+#include "sim/world/floor_plan.hpp"
+#include "sim/world/litter.hpp"
+#include "sim/world/world.hpp"
+
+namespace cleaning::sim {
+
+// Collision categories: static geometry, actors and the floor only ever meet robots.
+enum : unsigned long {
+  kCatFloor = 1,
+  kCatStatic = 2,
+  kCatActor = 4,
+  kCatRobot = 8,
+  kCatRay = 16,
+  kCatCable = 32,
+};
+
+struct GeomTag {
+  enum Kind { Floor, Static, Cable, Door, Person, Chassis, Wheel, Caster, Bumper } kind;
+  int robot = -1;  // owner for robot parts
+  int side = -1;   // wheel side
+};
+
+// One robot's bodies and run-time state (robot_body.cpp builds it).
+struct RobotRt {
+  RobotSpec spec;
+  dBodyID chassis = nullptr;
+  dBodyID wheel[2] = {nullptr, nullptr};
+  dJointID hinge[2] = {nullptr, nullptr};
+  dGeomID chassis_geom = nullptr, bumper_geom = nullptr;
+  dGeomID wheel_geom[2] = {nullptr, nullptr};
+  dGeomID caster_geom[2] = {nullptr, nullptr};
+  double wheel_radius[2] = {0, 0};  // actual (with the mismatch)
+  double cmd[2] = {0, 0};
+  bool enabled[2] = {true, true};
+  bool tool_on = false;
+  double wheel_pos[2] = {0, 0}, last_angle[2] = {0, 0};
+  // contacts of the last step
+  bool bump = false;
+  double bump_x = 0, bump_y = 0;
+  int bump_n = 0;
+  std::map<dGeomID, double> last_contact;  // other geom -> last time in contact
+  int collisions = 0;
+  // metrics
+  double distance = 0;
+  Pose2 last_metric_pose;
+  std::vector<Pose2> path;
+  cv::Mat coverage;  // CV_8U cells touched by the body
+  int vacuumed = 0;
+  // camera
+  std::unique_ptr<CameraRenderer> renderer;
+};
+
+struct World::Impl {
+  Scenario scenario;
+  std::unique_ptr<FloorPlan> plan;
+  std::unique_ptr<Litter> litter;
+  dWorldID world = nullptr;
+  dSpaceID space = nullptr, static_space = nullptr;
+  dJointGroupID contacts = nullptr;
+  dGeomID floor = nullptr, ray = nullptr;
+  std::deque<GeomTag> tags;  // stable addresses for dGeomSetData
+  std::vector<RobotRt> robots;
+  struct Actor {
+    dBodyID body = nullptr;
+    dGeomID geom = nullptr;
+  };
+  std::vector<Actor> people, doors;
+  uint64_t steps = 0;
+  double dt = 0.001;
+  int tool_every = 10;      // steps between tool/metrics updates
+  unsigned long ode_rand = 0;  // ODE's global random state, kept per world
+  mrpt::random::CRandomGenerator sensor_rng;
+  static constexpr double kCoverageCell = 0.02;
+  mutable cv::Mat marker_texture;
+
+  explicit Impl(Scenario s);
+  ~Impl();
+
+  GeomTag* tag(GeomTag t) {
+    tags.push_back(t);
+    return &tags.back();
+  }
+  void buildStatic();
+  void buildActors();
+  void buildRobot(const RobotSpec& spec, int index);
+  void placeActors(double t);
+  void nearCallback(dGeomID a, dGeomID b);
+  void updateTools();
+  void updateMetrics(bool sample_path);
+  Pose2 pose(int robot) const;
+  RobotRt& robot(int i);
+  const RobotRt& robot(int i) const;
+  // Closest hit along a ray (metres), ignoring the robot `self`, or nothing.
+  std::optional<double> castRay(const double origin[3], const double dir[3], double length, int self,
+                                unsigned long collide) const;
+  CameraScene cameraScene(int self) const;
+  FloorTexture makeFloorTexture() const;
+  CameraScene static_scene;
+  bool static_scene_built = false;
+  void buildStaticScene();
+};
+
+}  // namespace cleaning::sim

@@ -1,0 +1,34 @@
+#pragma once
+// Shared by the accuracy tests: the calibration every test uses (from sim images of bare
+// carpet, computed once per process), and small statistics.
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "tests/vision_server/accuracy/sim_scenes.hpp"
+
+namespace cleaning::vision::simscene {
+
+inline CalibratorConfig calibration_config(int degree) {
+  CalibratorConfig c;  // the defaults of config/vision_server.yaml
+  c.degree = degree;
+  return c;
+}
+
+// Lens-weighted (degree 4) and flat (degree 0, "before calibration") from the same frames.
+inline const FreeSpaceCalibration& calibration(int degree) {
+  static const FreeSpaceCalibration flat = calibrate_in_sim(bare_carpet_room(7), calibration_config(0));
+  static const FreeSpaceCalibration lens = calibrate_in_sim(bare_carpet_room(7), calibration_config(4));
+  return degree == 0 ? flat : lens;
+}
+
+inline double percentile(std::vector<double> v, double p) {
+  if (v.empty()) return NAN;
+  std::sort(v.begin(), v.end());
+  const double k = p * static_cast<double>(v.size() - 1);
+  const auto i = static_cast<std::size_t>(std::floor(k));
+  const std::size_t j = std::min(v.size() - 1, i + 1);
+  return v[i] + (v[j] - v[i]) * (k - static_cast<double>(i));
+}
+
+}  // namespace cleaning::vision::simscene

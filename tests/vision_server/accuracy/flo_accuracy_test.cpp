@@ -1,0 +1,124 @@
+// Flo's pose from real sim images: Flo placed at known poses in front of Joh (0.75 to
+// 4 m, several headings), tracking started from a perturbed pose as Joh would have it
+// from Flo's announcement; the error of the tracked pose against the sim's truth.
+// Then tracking kept through a change of lighting and while Flo turns.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <map>
+
+#include "tests/vision_server/accuracy/accuracy_common.hpp"
+#include "vision_server/server/pipeline.hpp"
+
+namespace cleaning::vision::simscene {
+namespace {
+
+constexpr double kDeg = M_PI / 180;
+
+struct Track {
+  int frames = 0, visible = 0;
+  std::vector<double> pos_err, head_err;  // per visible frame after the first
+};
+
+// Joh at (4, 1) looking along +y; Flo `d` m ahead, `lat` m to Joh's left, heading
+// `head` relative to Joh. Tracking starts from the truth perturbed by (dx, dy, dh).
+Track track(double d, double lat, double head_deg, int frames, double left = 0, double right = 0,
+          std::vector<std::pair<double, double>> lighting = {}, double dx = 0.08, double dy = -0.06, double dh = 0.15) {
+  SceneSpec s;
+  s.seed = 5;
+  s.room_w = 8, s.room_h = 9;
+  s.joh_x = 4, s.joh_y = 1, s.joh_heading_deg = 90;
+  s.flo = true;
+  s.flo_x = 4 - lat, s.flo_y = 1 + d, s.flo_heading_deg = 90 + head_deg;
+  s.lighting = std::move(lighting);
+  auto w = make_world(s);
+  const int joh = w->robotIndex("joh"), flo = w->robotIndex("flo");
+  w->setWheelCommand(flo, left, right);
+  PipelineConfig cfg;
+  Pipeline p(cfg, calibration(4));
+  p.set_camera(camera_of(*w, joh));
+  const Pose t0 = relative_pose(*w, joh, flo);
+  vision_track_t req{};
+  req.client = "joh";
+  req.on = true;
+  req.x = t0.x + dx, req.y = t0.y + dy, req.heading = t0.heading + dh;
+  EXPECT_TRUE(p.on_track(req).ok());
+  Track r;
+  for (int f = 0; f < frames; ++f) {
+    if (f > 0) w->advance(1.0 / 30);
+    cv::Mat img = render(*w, joh);
+    image_t m;
+    m.utime = f * 33333, m.frame = f, m.width = static_cast<int16_t>(img.cols), m.height = static_cast<int16_t>(img.rows);
+    m.size = img.cols * img.rows;
+    m.data.assign(img.data, img.data + m.size);
+    const FrameOutput out = p.on_frame(m);
+    ++r.frames;
+    if (!out.flo || !out.flo->visible) continue;
+    ++r.visible;
+    if (f == 0) continue;
+    const Pose t = relative_pose(*w, joh, flo);
+    r.pos_err.push_back(std::hypot(out.flo->x - t.x, out.flo->y - t.y));
+    r.head_err.push_back(std::abs(std::remainder(out.flo->heading - t.heading, 2 * M_PI)) / kDeg);
+  }
+  return r;
+}
+
+TEST(FloAccuracy, PoseErrorByDistanceAndHeading) {
+  const std::vector<double> distances = {0.75, 1.0, 1.5, 2.0, 2.5, 3.0, 3.5, 4.0};
+  const std::vector<double> headings = {0, 45, 90, 135, 180, -90};
+  std::map<double, Track> by_d;
+  for (double d : distances)
+    for (double h : headings) {
+      const Track r = track(d, 0.0, h, 12);
+      if (std::getenv("VISION_DEBUG")) std::printf("    d %.2f h %4.0f: visible %d/%d, p95 %.3f m %.1f deg\n", d, h, r.visible, r.frames, percentile(r.pos_err, 0.95), percentile(r.head_err, 0.95));
+      Track& a = by_d[d];
+      a.frames += r.frames;
+      a.visible += r.visible;
+      a.pos_err.insert(a.pos_err.end(), r.pos_err.begin(), r.pos_err.end());
+      a.head_err.insert(a.head_err.end(), r.head_err.begin(), r.head_err.end());
+    }
+  std::printf("Flo's pose from Joh's camera (6 headings per distance, 12 frames each, start perturbed 0.1 m / 8.6 deg):\n");
+  std::printf("  distance  visible   position error median / p95    heading error median / p95\n");
+  for (double d : distances) {
+    const Track& a = by_d[d];
+    std::printf("  %5.2f m   %5.1f %%   %6.3f m / %6.3f m             %6.2f deg / %6.2f deg\n", d, 100.0 * a.visible / a.frames,
+                percentile(a.pos_err, 0.5), percentile(a.pos_err, 0.95), percentile(a.head_err, 0.5), percentile(a.head_err, 0.95));
+  }
+  // Measured (seeded): to 2 m visible in 49-67 % of the frames (the finder starts tracking
+  // at three of the six headings), median errors <= 0.010 m and 1.9 deg; none beyond 3 m.
+  for (double d : {0.75, 1.0, 1.5, 2.0}) {
+    const Track& a = by_d[d];
+    EXPECT_GE(static_cast<double>(a.visible) / a.frames, 0.45) << d;
+    EXPECT_LT(percentile(a.pos_err, 0.5), 0.02) << d;
+    EXPECT_LT(percentile(a.pos_err, 0.95), 0.05) << d;
+    EXPECT_LT(percentile(a.head_err, 0.5), 3.0) << d;
+  }
+}
+
+TEST(FloAccuracy, TrackingKeptThroughALightingChange) {
+  const Track r = track(1.5, 0.1, 30, 90, 0, 0, {{0, 1.0}, {0.8, 1.0}, {1.6, 0.55}, {3.0, 0.55}});
+  std::printf("lighting 1.0 -> 0.55 over 0.8 s, Flo at 1.5 m: visible %d of %d frames, position error median %.3f m p95 %.3f m, "
+              "heading median %.2f deg p95 %.2f deg\n",
+              r.visible, r.frames, percentile(r.pos_err, 0.5), percentile(r.pos_err, 0.95), percentile(r.head_err, 0.5),
+              percentile(r.head_err, 0.95));
+  EXPECT_GE(r.visible, 85);  // measured 90 of 90, median 0.005 m, p95 1.0 deg
+  EXPECT_LT(percentile(r.pos_err, 0.95), 0.02);
+  EXPECT_LT(percentile(r.head_err, 0.95), 3.0);
+}
+
+TEST(FloAccuracy, TrackingKeptWhileFloTurns) {
+  // Wheels at -+3 rad/s: Flo turns on the spot at about 50 deg/s.
+  const Track r = track(1.6, -0.1, 0, 90, -3.0, 3.0);
+  std::printf("Flo turning on the spot at 1.6 m: visible %d of %d frames, position error median %.3f m p95 %.3f m, heading median "
+              "%.2f deg p95 %.2f deg\n",
+              r.visible, r.frames, percentile(r.pos_err, 0.5), percentile(r.pos_err, 0.95), percentile(r.head_err, 0.5),
+              percentile(r.head_err, 0.95));
+  EXPECT_GE(r.visible, 65);  // measured 74 of 90, median 0.005 m, p95 6.7 deg
+  EXPECT_LT(percentile(r.pos_err, 0.5), 0.02);
+  EXPECT_LT(percentile(r.head_err, 0.95), 10.0);
+}
+
+}  // namespace
+}  // namespace cleaning::vision::simscene

@@ -1,0 +1,83 @@
+// Litter piles from real sim images: piles (clusters of the sim's litter particles) at
+// known places, with furniture and a book about; the server's litter candidates against
+// the true piles in view (centre in the image, within litter.max_range_m): precision and
+// recall, a candidate matching a pile when its floor position is within 0.25 m of it.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "tests/vision_server/accuracy/accuracy_common.hpp"
+#include "vision_server/server/pipeline.hpp"
+
+namespace cleaning::vision::simscene {
+namespace {
+
+TEST(LitterAccuracy, PilesFoundAgainstTruePilesInView) {
+  SceneSpec s;
+  s.seed = 9;
+  s.room_w = 8, s.room_h = 9;
+  s.boxes = {{6.3, 4.5, 0.8, 0.45, 0, 1.8, "cabinets"}, {1.5, 5.5, 0.7, 0.6, 20, 1.0, "equipment"},
+             {3.2, 3.4, 0.25, 0.18, 30, 0.04, "books"}};
+  s.piles = {{4.0, 2.2}, {4.6, 3.0}, {3.3, 2.6}, {4.2, 4.3}, {2.6, 4.2}, {5.4, 2.0}, {5.0, 5.6}, {3.0, 1.8}};
+  struct JohPose {
+    double x, y, deg;
+  };
+  const std::vector<JohPose> poses = {{4.0, 1.0, 90}, {3.5, 1.2, 70}, {4.6, 1.1, 110}, {4.0, 0.8, 80}, {3.0, 1.0, 60},
+                                      {5.2, 1.0, 120}, {4.0, 1.6, 95}, {2.2, 2.5, 20}};
+  int detections = 0, true_positive = 0, in_view = 0, found = 0;
+  std::vector<double> err;
+  for (const JohPose& jp : poses) {
+    s.joh_x = jp.x, s.joh_y = jp.y, s.joh_heading_deg = jp.deg;
+    auto w = make_world(s);
+    const int joh = w->robotIndex("joh");
+    const CameraModel cam = camera_of(*w, joh);
+    PipelineConfig cfg;
+    cfg.min_texture = 3.0;
+    Pipeline p(cfg, calibration(4));
+    p.set_camera(cam);
+    const cv::Mat img = render(*w, joh);
+    image_t m;
+    m.utime = 0, m.frame = 1, m.width = static_cast<int16_t>(img.cols), m.height = static_cast<int16_t>(img.rows);
+    m.size = img.cols * img.rows;
+    m.data.assign(img.data, img.data + m.size);
+    const FrameOutput out = p.on_frame(m);
+    ASSERT_TRUE(out.litter);
+    std::vector<Eigen::Vector2d> truth;
+    for (const PileSpec& q : s.piles) {
+      const Eigen::Vector2d r = to_robot(*w, joh, q.x, q.y);
+      const auto px = cam.floor_to_image(r);
+      if (r.norm() <= cfg.litter.max_range_m && px && px->x() >= 0 && px->y() >= 0 && px->x() < img.cols && px->y() < img.rows)
+        truth.push_back(r);
+    }
+    std::vector<bool> hit(truth.size(), false);
+    for (int i = 0; i < out.litter->n; ++i) {
+      const Eigen::Vector2d d(out.litter->floor_x[static_cast<std::size_t>(i)], out.litter->floor_y[static_cast<std::size_t>(i)]);
+      ++detections;
+      int best = -1;
+      for (std::size_t k = 0; k < truth.size(); ++k)
+        if ((truth[k] - d).norm() < 0.25 && (best < 0 || (truth[k] - d).norm() < (truth[static_cast<std::size_t>(best)] - d).norm()))
+          best = static_cast<int>(k);
+      if (best >= 0) {
+        ++true_positive;
+        err.push_back((truth[static_cast<std::size_t>(best)] - d).norm());
+        hit[static_cast<std::size_t>(best)] = true;
+      }
+    }
+    in_view += static_cast<int>(truth.size());
+    for (bool h : hit) found += h;
+  }
+  const double precision = static_cast<double>(true_positive) / std::max(1, detections);
+  const double recall = static_cast<double>(found) / std::max(1, in_view);
+  std::printf("litter over %zu views: %d piles in view, %d candidates; precision %.3f, recall %.3f; floor position error median "
+              "%.3f m, p95 %.3f m\n",
+              poses.size(), in_view, detections, precision, recall, percentile(err, 0.5), percentile(err, 0.95));
+  EXPECT_GT(in_view, 20);
+  // Measured: precision 1.0, recall 0.257, median error 0.043 m.
+  EXPECT_GE(precision, 0.9);
+  EXPECT_GE(recall, 0.2);
+  EXPECT_LT(percentile(err, 0.5), 0.08);
+}
+
+}  // namespace
+}  // namespace cleaning::vision::simscene

@@ -1,0 +1,67 @@
+#pragma once
+// Tracking Flo for the server: looking for the marker near the pose a client gave
+// (MarkerFinder), then the Kalman template network on its ten points, Flo's pose from
+// the points the network is sure of, and back to looking (near the last good pose)
+// when the network has lost it for a few frames. Optionally, with no pose given,
+// looking for the marker anywhere.
+#include <optional>
+
+#include "vision_server/sensing/template_network.hpp"
+#include "vision_server/server/marker_finder.hpp"
+#include "vision_server/server/top_marker.hpp"
+
+namespace cleaning::vision {
+
+struct FloTrackConfig {
+  NetworkConfig network;
+  MarkerFinderConfig finder;
+  int lost_after_frames = 5;    // frames without a good pose before looking again
+  double max_rms_px = 2.5;      // of a pose's reprojection
+  int min_points = 4;
+  int border_px = 2;            // points closer than this to the border cannot start a template
+};
+
+enum class TrackState { kOff, kSearching, kTracking };
+
+struct FloEstimate {
+  bool visible = false;
+  bool from_finder = false;     // this frame's pose is the finder's (the network just started)
+  PlanarPose pose;
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  int n_tracked = 0;
+  double rms_px = 0;
+  std::array<Eigen::Vector2d, TopMarker::kPoints> points{};
+};
+
+class FloTrack {
+ public:
+  FloTrack(const CameraModel& camera, const TopMarker& marker, const FloTrackConfig& config = {}, Isa isa = best_isa());
+
+  void start(const PlanarPose& guess);  // look near here
+  void start_anywhere();                // look everywhere
+  void stop();
+  TrackState state() const { return state_; }
+
+  FloEstimate update(const GrayView& frame, double gain = 1.0);
+
+  int64_t acquisitions() const { return acquisitions_; }
+  int64_t losses() const { return losses_; }
+  const TemplateNetwork& network() const { return network_; }
+  const MarkerGeometry& geometry() const { return geo_; }
+
+ private:
+  bool try_acquire(const GrayView& frame, double gain, FloEstimate& out);
+
+  FloTrackConfig config_;
+  MarkerGeometry geo_;
+  MarkerFinder finder_;
+  TemplateNetwork network_;
+  std::vector<Eigen::Vector2d> model_;
+  TrackState state_ = TrackState::kOff;
+  bool anywhere_ = false;
+  PlanarPose guess_;
+  int bad_frames_ = 0;
+  int64_t acquisitions_ = 0, losses_ = 0;
+};
+
+}  // namespace cleaning::vision
