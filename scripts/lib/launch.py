@@ -141,9 +141,24 @@ def metrics_dict(m):
             "wall_zone_initial": m.wall_zone_initial, "wall_zone_on_floor": m.wall_zone_on_floor}
 
 
+def reexec_on_vcan(argv):
+    """--can vcan on a kernel without vcan: run the whole set inside scripts/vcan-run, which
+    gives a real kernel CAN stack (user-mode Linux) with vcan0 and vcan1 up."""
+    print("[launch] this kernel has no vcan0: running the process set inside scripts/vcan-run "
+          "(user-mode Linux, one CPU: slower than udpmc)", flush=True)
+    cmd = [os.path.join(ROOT, "scripts/vcan-run"), "--mem", "2048M", "--timeout", "86400", "--",
+           sys.executable, os.path.abspath(__file__)] + argv
+    env = dict(os.environ, CLEANING_INSIDE_VCAN_RUN="1")
+    return subprocess.call(cmd, env=env)
+
+
 def main(argv):
     global ARGS
     ARGS = a = parse_args(argv)
+    if a.can == "vcan" and not os.path.exists("/sys/class/net/vcan0"):
+        if os.environ.get("CLEANING_INSIDE_VCAN_RUN"):
+            sys.exit("scripts/launch: --can vcan: no vcan0 even inside scripts/vcan-run")
+        return reexec_on_vcan(argv)
     bindir = os.path.join(a.build_dir, "bin")
     stamp = datetime.datetime.now().strftime("%Y%m%d-%H%M%S")
     out = os.path.abspath(a.out or os.path.join(ROOT, "runs", stamp))
@@ -219,8 +234,11 @@ def main(argv):
         if ended_by:
             break
         for p in procs:
+            was_alive = p.popen is not None
             rc = p.poll()
-            if rc is not None and p.popen is None:
+            if was_alive and rc == 0:
+                continue   # a clean exit (the sim's last tick tells participants to stop)
+            if rc is not None and was_alive:
                 p.deaths.append(rc)
                 say(f"process {p.name} died (exit status {rc}); see {os.path.relpath(logs, os.getcwd())}/{p.name}.log")
                 if rc == 2:
