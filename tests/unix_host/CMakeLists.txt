@@ -5,3 +5,4 @@ add_test(NAME unix_host_relay_processes
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 set_tests_properties(unix_host_relay_processes PROPERTIES LABELS integration TIMEOUT 120
   ENVIRONMENT "CLEANING_BUILD_DIR=${CMAKE_BINARY_DIR}")
+cleaning_test(unix_host_gui_tests SOURCES gui/view_test.cpp DEPS unix_host_gui LABEL unit)

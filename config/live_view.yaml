@@ -1,0 +1,2 @@
+# live_view: the operator's view
+fps: 10
