@@ -14,4 +14,3 @@ cleaning_test(abba_tests
   LABEL unit
   TIMEOUT 120)
 add_dependencies(abba_tests abba_playground)
-add_subdirectory(lcm)
