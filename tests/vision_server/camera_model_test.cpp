@@ -8,26 +8,14 @@
 #include <opencv2/calib3d.hpp>
 
 #include "pal/core/error.hpp"
+#include "tests/vision_server/synthetic.hpp"
 #include "vision_server/sensing/camera_model.hpp"
 
 namespace cleaning::vision {
 namespace {
 
-CameraModel joh_camera() {
-  CameraModel c;
-  c.fx = c.fy = 300;
-  c.cx = 159.5;
-  c.cy = 119.5;
-  c.k1 = -0.25;
-  c.k2 = 0.05;
-  c.height_m = 0.6;
-  c.tilt_rad = 0.5;
-  c.forward_m = 0.1;
-  return c;
-}
-
 TEST(CameraModel, ImageToFloorAndBackRoundTrip) {
-  const CameraModel c = joh_camera();
+  const CameraModel c = synth::joh_camera();
   double worst = 0;
   for (int y = 0; y < c.height; y += 7)
     for (int x = 0; x < c.width; x += 7) {
@@ -42,7 +30,7 @@ TEST(CameraModel, ImageToFloorAndBackRoundTrip) {
 }
 
 TEST(CameraModel, GeometryMatchesTheMounting) {
-  CameraModel c = joh_camera();
+  CameraModel c = synth::joh_camera();
   c.k1 = c.k2 = 0;
   // The principal point looks down at the tilt: it meets the floor at height / tan(tilt) ahead of the lens.
   const auto f = c.image_to_floor({c.cx, c.cy});
@@ -57,7 +45,7 @@ TEST(CameraModel, GeometryMatchesTheMounting) {
 }
 
 TEST(CameraModel, ProjectionAgreesWithOpenCv) {
-  const CameraModel c = joh_camera();
+  const CameraModel c = synth::joh_camera();
   std::vector<cv::Point3d> pts;
   std::vector<Eigen::Vector3d> robot;
   const Eigen::Matrix3d r = c.robot_from_camera();
@@ -79,7 +67,7 @@ TEST(CameraModel, ProjectionAgreesWithOpenCv) {
 }
 
 TEST(CameraModel, YamlRoundTripAndErrors) {
-  const CameraModel c = joh_camera();
+  const CameraModel c = synth::joh_camera();
   const std::string path = std::string(CLEANING_BINARY_DIR) + "/camera_model_test.yaml";
   { std::ofstream(path) << c.to_yaml(); }
   const CameraModel d = CameraModel::load(path);

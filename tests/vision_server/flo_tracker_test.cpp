@@ -18,15 +18,8 @@ namespace cleaning::vision {
 namespace {
 
 CameraModel camera() {
-  CameraModel c;
-  c.fx = c.fy = 300;
-  c.cx = 159.5;
-  c.cy = 119.5;
-  c.k1 = -0.25;
-  c.k2 = 0.05;
-  c.height_m = 0.6;
-  c.tilt_rad = 0.25;
-  c.forward_m = 0.1;
+  CameraModel c = synth::joh_camera();
+  c.tilt_rad = 0.25;   // looking further ahead, for Flo at up to several metres
   return c;
 }
 

@@ -14,14 +14,8 @@ namespace cleaning::vision {
 namespace {
 
 CameraModel camera() {
-  CameraModel c;
-  c.fx = c.fy = 300;
-  c.cx = 159.5;
-  c.cy = 119.5;
-  c.k1 = -0.25;
-  c.k2 = 0.05;
-  c.height_m = 0.6;
-  c.tilt_rad = 0.5;
+  CameraModel c = synth::joh_camera();
+  c.forward_m = 0.0;
   return c;
 }
 

@@ -13,21 +13,8 @@
 namespace cleaning::vision {
 namespace {
 
-CameraModel camera() {
-  CameraModel c;
-  c.fx = c.fy = 300;
-  c.cx = 159.5;
-  c.cy = 119.5;
-  c.k1 = -0.25;
-  c.k2 = 0.05;
-  c.height_m = 0.6;
-  c.tilt_rad = 0.5;
-  c.forward_m = 0.1;
-  return c;
-}
-
 TEST(InterestOperator, FindsIsolatedPilesAtTheirImageAndFloorPositions) {
-  const CameraModel cam = camera();
+  const CameraModel cam = synth::joh_camera();
   synth::Renderer renderer(cam);
   synth::Floor carpet = synth::make_carpet(12.0, 0.004, 7);
   // A fine grid of 8x8 carpet templates (40 x 30 cells of 8 px), calibrated on bare carpet.

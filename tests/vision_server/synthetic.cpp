@@ -7,6 +7,20 @@
 
 namespace cleaning::vision::synth {
 
+CameraModel joh_camera() {
+  CameraModel c;
+  c.fx = c.fy = 300;
+  c.cx = 159.5;
+  c.cy = 119.5;
+  c.k1 = -0.25;
+  c.k2 = 0.05;
+  c.height_m = 0.6;
+  c.tilt_rad = 0.5;
+  c.forward_m = 0.1;
+  return c;
+}
+
+
 Floor make_carpet(double size_m, double texel_m, unsigned seed, double mean, double contrast) {
   Floor f;
   f.texel_m = texel_m;

@@ -12,6 +12,10 @@
 
 namespace cleaning::vision::synth {
 
+// The camera the synthetic tests look through: Joh's, 0.6 m up, tilted 0.5 rad down.
+CameraModel joh_camera();
+
+
 // A floor texture: texel (col, row) covers floor x = x0 + col*texel_m, y = y0 + row*texel_m.
 struct Floor {
   cv::Mat1f texture;
