@@ -3,6 +3,7 @@
 // the sim's (over its drive interface), or a motor model with --standalone. Swapping this
 // process for real drives on can0 needs nothing but the robot's --bus URL.
 #include <cctype>
+#include <fstream>
 
 #include <spdlog/spdlog.h>
 
@@ -10,6 +11,7 @@
 #include "pal/can/bus.hpp"
 #include "pal/unit/unit.hpp"
 #include "robots/motor/drive/drive_set.hpp"
+#include "robots/motor/drive/eds.hpp"
 #include "robots/motor/drive_node/sim_hardware.hpp"
 #include "robots/motor/drive_node/sync_gate.hpp"
 
@@ -28,6 +30,19 @@ int main(int argc, char** argv) {
   m.app().add_option("--bus", url, "CAN bus URL (socketcan:vcan0, udpmc:239.74.163.2:43113, auto:vcan0)")->required();
   m.app().add_option("--robot", robot, "flo or joh")->required()->check(CLI::IsMember({"flo", "joh"}));
   m.app().add_flag("--standalone", standalone, "drive first-order motor models instead of the sim's wheels");
+  // For CANopen tools (python canopen, configurators): node 1's object dictionary as a
+  // CiA 306 EDS (nodes 2 and 3 differ only in their node ID). Runs after --robot is parsed
+  // and exits before the unit starts, so it needs no --bus.
+  m.app().add_option_function<std::string>("--eds", [&robot](const std::string& file) {
+    if (robot.empty()) throw CLI::RequiredError("--robot");
+    const auto configs = motor::drive::robot_drives(robot);
+    motor::drive::FirstOrderMotor model;
+    const motor::drive::DriveNode node(configs[0], model, nullptr);
+    std::ofstream out(file);
+    out << motor::drive::to_eds(node.od(), configs[0]);
+    if (!out.flush()) throw CLI::ValidationError("--eds", "cannot write '" + file + "'");
+    throw CLI::Success();
+  }, "write node 1's EDS (CiA 306) to FILE and exit");
 
   std::unique_ptr<pal::can::Bus> bus;
   std::unique_ptr<drive_node::SimHardware> sim_hw;

@@ -1,10 +1,14 @@
 // Test tool: our motor master on a pal_can bus, commanding fixed speeds once the robot is
-// ready, for the test where it brings up drives written on python canopen.
+// ready, for the tests where it brings up drives written on python canopen or drive_node.
+// Prints readiness changes with their CLOCK_MONOTONIC time (`mono=`), so that a test can time
+// them against its own clock, and with --timing the SYNC-to-all-TPDOs times it measured.
 #include <fmt/format.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <csignal>
 #include <iostream>
+#include <vector>
 
 #include "bus_runner.hpp"
 #include "robots/motor/master/motor_master.hpp"
@@ -25,6 +29,8 @@ int main(int argc, char** argv) {
   app.add_option("--left", left, "left wheel rad/s once ready");
   app.add_option("--right", right, "right wheel rad/s once ready");
   app.add_option("--tool", tool, "tool rad/s once ready");
+  bool timing = false;
+  app.add_flag("--timing", timing, "print the median and 99th percentile of SYNC to all TPDOs");
   CLI11_PARSE(app, argc, argv);
 
   std::unique_ptr<pal::can::Bus> bus;
@@ -41,17 +47,32 @@ int main(int argc, char** argv) {
   m.start(t0);
   bool was_ready = false;
   canopen::Time last_print = t0;
+  uint64_t timed_cycle = 0;
+  std::vector<double> sync_to_tpdos_us;
+  auto mono = [](canopen::Time t) { return canopen::to_seconds(t); };
   testing::run_loop(
       {{bus.get(), [&](const pal::can::Frame& f, canopen::Time now) { m.on_frame(f, now); }}},
       std::chrono::milliseconds(1),
       [&](canopen::Time now) {
         m.update(now);
         if (m.ready()) {
-          if (!was_ready) std::cout << fmt::format("ready after {:.3f} s", canopen::to_seconds(now - t0)) << std::endl;
+          if (!was_ready)
+            std::cout << fmt::format("ready after {:.3f} s mono={:.6f}", canopen::to_seconds(now - t0), mono(now))
+                      << std::endl;
           m.command_wheels(left, right);
           m.command_tool(tool);
+        } else if (was_ready) {
+          std::cout << fmt::format("lost at t={:.3f} mono={:.6f} reason=\"{}\"", canopen::to_seconds(now - t0),
+                                   mono(now), m.health().reason)
+                    << std::endl;
         }
         was_ready = m.ready();
+        // The previous cycle's timing, once per cycle, while every drive answers.
+        const auto& c = m.last_cycle();
+        if (m.ready() && c.all_tpdos && c.cycle != timed_cycle) {
+          timed_cycle = c.cycle;
+          sync_to_tpdos_us.push_back(static_cast<double>((*c.all_tpdos - c.sync_sent).count()));
+        }
         if (now - last_print >= std::chrono::milliseconds(500)) {
           last_print = now;
           std::cout << fmt::format("t={:.3f} ready={} reason=\"{}\"", canopen::to_seconds(now - t0), m.ready(),
@@ -66,6 +87,13 @@ int main(int argc, char** argv) {
                            h.ready, m.wheel(master::Role::LeftWheel).velocity, m.wheel(master::Role::RightWheel).velocity,
                            o.pose.x, o.pose.theta, h.malformed, h.unknown_cob)
             << std::endl;
+  if (timing && !sync_to_tpdos_us.empty()) {
+    auto& v = sync_to_tpdos_us;
+    std::sort(v.begin(), v.end());
+    std::cout << fmt::format("sync_to_all_tpdos cycles={} median_us={:.0f} p99_us={:.0f} max_us={:.0f}", v.size(),
+                             v[v.size() / 2], v[std::min(v.size() - 1, v.size() * 99 / 100)], v.back())
+              << std::endl;
+  }
   for (const auto& d : h.drives)
     std::cout << fmt::format("drive node={} phase=\"{}\" bringups={} reason=\"{}\"\n", d.node,
                              master::phase_name(d.phase), d.bringups, d.reason);

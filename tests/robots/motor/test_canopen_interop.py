@@ -303,12 +303,11 @@ def test_our_master_brings_up_python_drives(eds, network):
 
 def test_our_processes_on_udpmc_decode_with_the_dbc():
     """Both of our processes on the bus; a python-can listener decodes what it sees with
-    robots/motor/canopen/motor_bus.dbc, as `canbus dump | cantools decode` would."""
+    config/can/motor_bus.dbc, as `canbus dump | cantools decode` would."""
     import can
     import cantools
 
-    dbc = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "robots", "motor", "canopen",
-                       "motor_bus.dbc")
+    dbc = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "config", "can", "motor_bus.dbc")
     db = cantools.database.load_file(dbc)
     listener = can.Bus(**BUS)
     drives = start([DRIVE, "--bus", URL, "--robot", "joh", "--seconds", "30"])
