@@ -14,3 +14,4 @@ cleaning_test(abba_tests
   LABEL unit
   TIMEOUT 120)
 add_dependencies(abba_tests abba_playground)
+add_subdirectory(lcm)
