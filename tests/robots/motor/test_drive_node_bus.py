@@ -162,7 +162,15 @@ def tap():
 
 
 def positions(tap, t0):
-    """The last position (counts) each wheel reported in a TPDO2 since t0."""
+    """The last position (counts) each wheel reported in a TPDO2 since t0, once the tap has
+    caught up: TPDOs stop with the master's SYNC, so while they still come in, the tap (a
+    python thread, slow under user-mode Linux) is working through its backlog."""
+    end = time.monotonic() + 10
+    while time.monotonic() < end:
+        last = [f[0] for f in tap.since(t0) if f[1] in (0x281, 0x282)]
+        if last and time.monotonic() - last[-1] > 0.5:
+            break
+        time.sleep(0.1)
     return [struct.unpack("<i", tap.since(t0, 0x280 + n)[-1][2][:4])[0] for n in (1, 2)]
 
 
@@ -447,4 +455,6 @@ def test_measure_bus_load_and_latencies(tap):
     # The python listener's view is reported, not bounded: under user-mode Linux it measures
     # mostly the guest's scheduling of python. Our master's own view is bounded.
     assert len(gaps) > 100, gaps[-5:]
-    assert int(field(timing, "cycles")) > 300 and float(field(timing, "p99_us")) < 20000, timing
+    # Cycles are timed only when the harness's 1 ms loop sees them complete, which a loaded
+    # machine (CI, user-mode Linux) skips often: a floor for a meaningful sample, no more.
+    assert int(field(timing, "cycles")) > 100 and float(field(timing, "p99_us")) < 20000, timing
