@@ -10,6 +10,7 @@
 #include "cleaning/camera_model_t.hpp"
 #include "cleaning/drive_command_t.hpp"
 #include "cleaning/drive_state_t.hpp"
+#include "cleaning/flo_landmark_t.hpp"
 #include "cleaning/image_t.hpp"
 #include "cleaning/map_request_t.hpp"
 #include "cleaning/sim_litter_t.hpp"
@@ -45,6 +46,11 @@ Bridge::Bridge(pal::Unit& unit, cleaning::sim::World& world, Rates rates) : unit
               return;
             }
           ++commands_;
+          last_command_t_[static_cast<size_t>(r)] = world_.time();
+          if (drive_stopped_[static_cast<size_t>(r)]) {
+            drive_stopped_[static_cast<size_t>(r)] = false;
+            spdlog::info("{}: {}'s drives are back", ch, names_[r]);
+          }
           world_.setWheelEnabled(r, c.wheel_enabled[0], c.wheel_enabled[1]);
           world_.setWheelCommand(r, c.wheel_vel[0], c.wheel_vel[1]);
           if (world_.toolOn(r) != c.tool_on) world_.setTool(r, c.tool_on);
@@ -54,6 +60,21 @@ Bridge::Bridge(pal::Unit& unit, cleaning::sim::World& world, Rates rates) : unit
           }
         }, 100);
   }
+  last_command_t_.assign(static_cast<size_t>(world_.robotCount()), -1.0);
+  drive_stopped_.assign(static_cast<size_t>(world_.robotCount()), false);
+  for (int r = 0; r < world_.robotCount(); ++r)
+    if (world_.robotKind(r) == cleaning::sim::RobotKind::Flo && !flo_meter_) {
+      flo_meter_ = std::make_unique<cleaning::sim::FloMeter>(world_, r);
+      unit_.lcm().subscribe<cleaning::flo_landmark_t>("LANDMARK_" + upper_[r],
+          [this](const cleaning::flo_landmark_t& m, const std::string& ch, int64_t) {
+            if (!std::isfinite(m.rel_x) || !std::isfinite(m.rel_y)) {
+              spdlog::warn("{}: non-finite landmark position; ignored", ch);
+              return;
+            }
+            const bool real = flo_meter_->report(world_, m.kind, m.rel_x, m.rel_y);
+            spdlog::debug("{}: t={:.2f} {} ({}) {}", ch, world_.time(), m.kind, m.seq, real ? "real" : "NOT REAL");
+          }, 100);
+    }
   unit_.lcm().subscribe<cleaning::map_request_t>("SIM_MAP_REQUEST",
       [this](const cleaning::map_request_t& m, const std::string&, int64_t) {
         try {
@@ -150,6 +171,15 @@ void Bridge::publish_sensors(int r, int64_t t, int64_t dt) {
 void Bridge::tick(int64_t tick, int64_t t, int64_t dt) {
   if (tick > 0) world_.advance(static_cast<double>(dt) * 1e-6);
   for (int r = 0; r < world_.robotCount(); ++r) {
+    const auto k = static_cast<size_t>(r);
+    if (last_command_t_[k] >= 0 && !drive_stopped_[k] && world_.time() - last_command_t_[k] > rates_.drive_timeout_s) {
+      drive_stopped_[k] = true;
+      world_.setWheelCommand(r, 0.0, 0.0);
+      spdlog::warn("no DRIVE_CMD_{} for {:.3f} s: {}'s drives stop", upper_[r], world_.time() - last_command_t_[k], names_[r]);
+    }
+  }
+  if (flo_meter_) flo_meter_->sample(world_);
+  for (int r = 0; r < world_.robotCount(); ++r) {
     publish_drive_state(r, t);
     publish_sensors(r, t, dt);
   }
@@ -217,6 +247,29 @@ std::string Bridge::metrics_json() const {
                      {"by", p.robot >= 0 ? world_.robotName(p.robot) : ""},
                      {"wall_distance_m", world_.floorPlan().wallDistance(p.x, p.y)}});
   j["piles"] = piles;
+  int swept = 0;
+  for (const auto& p : world_.litter())
+    if (p.wall_zone && p.state == cleaning::sim::LitterState::InPile) ++swept;
+  j["litter"]["wall_zone_swept"] = swept;  // wall-zone litter now in piles
+  if (flo_meter_) {
+    const auto s = flo_meter_->summary();
+    auto& f = j["robots"][world_.robotName(flo_meter_->robot())];
+    f["wall_distance_rms_m"] = s.wall_samples ? nlohmann::json(s.wall_rms) : nlohmann::json(nullptr);
+    f["wall_samples"] = s.wall_samples;
+    f["wall_set_distance_m"] = cleaning::sim::FloMeterConfig{}.set_distance;
+    auto counts = [](const cleaning::sim::LandmarkCount& c) {
+      return nlohmann::json{{"reported", c.reported}, {"true", c.real}, {"passed", c.passed},
+                            {"passed_reported", c.passed_reported},
+                            {"precision", c.reported ? nlohmann::json(double(c.real) / c.reported) : nlohmann::json(nullptr)},
+                            {"recall", c.passed ? nlohmann::json(double(c.passed_reported) / c.passed) : nlohmann::json(nullptr)}};
+    };
+    f["landmarks"] = counts(s.all);
+    for (const auto& [kind, c] : s.by_kind) f["landmarks"]["by_kind"][kind] = counts(c);
+    nlohmann::json missed = nlohmann::json::array();  // passed, never reported
+    for (const auto& l : flo_meter_->truth())
+      if (l.passed && !l.reported) missed.push_back({{"kind", l.kind}, {"x", l.x}, {"y", l.y}});
+    f["landmarks"]["missed"] = missed;
+  }
   j["state_hash"] = fmt::format("{:016x}", world_.stateHash());
   return j.dump(2);
 }

@@ -6,7 +6,10 @@
 #include <string>
 #include <vector>
 
+#include <memory>
+
 #include "pal/unit/unit.hpp"
+#include "sim/world/flo_meter.hpp"
 #include "sim/world/world.hpp"
 
 namespace sim_app {
@@ -15,6 +18,9 @@ struct Rates {
   double whiskers_hz = 100, sonar_hz = 10, bump_hz = 100, truth_hz = 20, litter_hz = 2, metrics_hz = 2,
          camera_model_hz = 1;
   bool camera = true;
+  // A drive that has gone quiet (its process died) stops its wheels after this long, as a
+  // real drive's power stage does when its controller is gone.
+  double drive_timeout_s = 0.05;
 };
 
 class Bridge {
@@ -40,6 +46,9 @@ class Bridge {
   Rates rates_;
   std::vector<std::string> names_, upper_;
   int64_t frames_ = 0, commands_ = 0, last_frame_ = -1;
+  std::vector<double> last_command_t_;  // sim time of each robot's last DRIVE_CMD (-1: none yet)
+  std::vector<bool> drive_stopped_;
+  std::unique_ptr<cleaning::sim::FloMeter> flo_meter_;  // LANDMARK_FLO and wall following vs truth
 };
 
 }  // namespace sim_app

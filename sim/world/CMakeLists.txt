@@ -17,5 +17,6 @@ cleaning_library(sim_world
     world_sensors.cpp
     world_camera.cpp
     map_render.cpp
+    flo_meter.cpp
   DEPS sim_camera PkgConfig::ODE yaml-cpp Eigen3::Eigen ${OpenCV_LIBS}
        mrpt::poses mrpt::random)

@@ -223,7 +223,7 @@ PersonSpec person(const YamlValue& v) {
 
 Scenario parse(const YamlValue& root) {
   root.allowOnly({"name", "seed", "floor", "physics", "walls", "doors", "desks", "chairs", "cabinets", "equipment",
-                  "books", "poles", "cables", "people", "lighting", "litter", "robots"});
+                  "books", "poles", "cables", "people", "lighting", "litter", "robots", "faults"});
   Scenario s;
   s.name = root.text("name", "unnamed");
   s.seed = root.has("seed") ? root.at("seed").unsignedInteger() : 1;
@@ -346,6 +346,27 @@ Scenario parse(const YamlValue& root) {
     s.robots.push_back(robot(r));
     if (!names.insert(s.robots.back().name).second) r.at("name").fail("duplicate robot name '" + s.robots.back().name + "'");
   }
+  if (root.has("faults"))
+    for (const auto& v : root.at("faults").items()) {
+      v.allowOnly({"robot", "whisker", "mode", "at_s", "until_s"});
+      FaultSpec f;
+      f.where = v.where();
+      f.robot = v.at("robot").text();
+      f.whisker = v.at("whisker").text();
+      f.mode = v.text("mode", "stuck");
+      if (f.mode != "stuck") v.at("mode").fail("unknown fault mode '" + f.mode + "' (known: stuck)");
+      f.at_s = v.number("at_s", 0, 0, kBig);
+      f.until_s = v.number("until_s", kBig, 0, kBig);
+      if (f.until_s <= f.at_s) v.at("until_s").fail("must be after at_s");
+      const RobotSpec* rs = nullptr;
+      for (const auto& r : s.robots)
+        if (r.name == f.robot) rs = &r;
+      if (!rs) v.at("robot").fail("no robot named '" + f.robot + "'");
+      bool found = false;
+      for (const auto& w : rs->whiskers) found = found || w.name == f.whisker;
+      if (!found) v.at("whisker").fail("robot '" + f.robot + "' has no whisker '" + f.whisker + "'");
+      s.faults.push_back(f);
+    }
   return s;
 }
 }  // namespace

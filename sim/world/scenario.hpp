@@ -153,6 +153,14 @@ struct PhysicsSpec {
   double tool_period_s = 0.01;  // brush, vacuum and metrics update period
 };
 
+// An injected sensor fault. `stuck`: from at_s (until until_s) the whisker reads what it
+// read at at_s, whatever it touches (a jammed whisker).
+struct FaultSpec {
+  std::string robot, whisker, mode = "stuck";
+  double at_s = 0, until_s = 1e300;
+  std::string where;
+};
+
 struct Scenario {
   std::string name, source;
   uint64_t seed = 1;
@@ -169,6 +177,7 @@ struct Scenario {
   LightingSpec lighting;
   LitterSpec litter;
   std::vector<RobotSpec> robots;
+  std::vector<FaultSpec> faults;
 };
 
 // Defaults for a robot of each kind (Flo: whiskers and brush; Joh: bumper, vacuum, camera).

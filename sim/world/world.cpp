@@ -122,6 +122,13 @@ World::Impl::Impl(Scenario s) : scenario(std::move(s)), sensor_rng(scenario.seed
   buildActors();
   for (size_t i = 0; i < scenario.robots.size(); ++i) buildRobot(scenario.robots[i], static_cast<int>(i));
   ode_rand = static_cast<unsigned long>(scenario.seed);
+  for (const auto& f : scenario.faults) {
+    int ri = -1;
+    for (size_t i = 0; i < scenario.robots.size(); ++i)
+      if (scenario.robots[i].name == f.robot) ri = static_cast<int>(i);
+    fault_robot.push_back(ri);
+  }
+  frozen.resize(scenario.faults.size());
   placeActors(0.0);
   for (auto& r : robots) {
     const int cols = static_cast<int>(std::ceil((scenario.xmax - scenario.xmin) / kCoverageCell));
@@ -361,6 +368,7 @@ void World::step() {
       r.wheel_pos[s] += std::remainder(a - r.last_angle[s], 2 * M_PI);
       r.last_angle[s] = a;
     }
+  if (!m.frozen.empty()) m.updateFaults();
   if (m.steps % static_cast<uint64_t>(m.tool_every) == 0) {
     m.updateTools();
     m.updateMetrics(m.steps % static_cast<uint64_t>(m.tool_every * 10) == 0);

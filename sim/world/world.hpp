@@ -68,6 +68,10 @@ class World {
 
   // ---- sensors (computed when called: call them at the sensor's rate) --------------
   std::vector<WhiskerReading> whiskers(int robot) const;  // empty when it has none
+  // What the whiskers really touch, without the scenario's injected faults (truth).
+  std::vector<WhiskerReading> trueWhiskers(int robot) const;
+  // Injected faults active now (scenario `faults:`), by index into scenario().faults.
+  bool faultActive(size_t fault) const;
   std::vector<SonarReading> sonar(int robot);             // draws sonar noise
   double sonarMaxRange(int robot) const;
   BumpReading bump(int robot) const;  // the bumper touched something in the last step

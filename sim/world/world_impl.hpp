@@ -83,6 +83,11 @@ struct World::Impl {
   mrpt::random::CRandomGenerator sensor_rng;
   static constexpr double kCoverageCell = 0.02;
   mutable cv::Mat marker_texture;
+  // Per scenario fault: the reading it froze (stuck whisker), set at its at_s.
+  std::vector<std::optional<WhiskerReading>> frozen;
+  std::vector<int> fault_robot;
+  void updateFaults();
+  std::vector<WhiskerReading> whiskerReadings(int robot) const;
 
   explicit Impl(Scenario s);
   ~Impl();

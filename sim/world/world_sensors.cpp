@@ -39,7 +39,43 @@ std::optional<double> World::Impl::castRay(const double origin[3], const double 
 }
 
 std::vector<WhiskerReading> World::whiskers(int robot) const {
+  std::vector<WhiskerReading> out = trueWhiskers(robot);
   const Impl& m = *impl_;
+  for (size_t k = 0; k < m.frozen.size(); ++k) {
+    if (m.fault_robot[k] != robot || !m.frozen[k] || !faultActive(k)) continue;
+    for (auto& w : out)
+      if (w.name == m.scenario.faults[k].whisker) w = *m.frozen[k];
+  }
+  return out;
+}
+
+bool World::faultActive(size_t k) const {
+  const Impl& m = *impl_;
+  if (k >= m.frozen.size()) return false;
+  const double t = time();
+  const auto& f = m.scenario.faults[k];
+  return m.frozen[k].has_value() && t >= f.at_s && t < f.until_s;
+}
+
+void World::Impl::updateFaults() {
+  const double t = static_cast<double>(steps) * dt;
+  for (size_t k = 0; k < scenario.faults.size(); ++k) {
+    const auto& f = scenario.faults[k];
+    if (fault_robot[k] < 0) continue;  // its robot is not in this run
+    if (t >= f.at_s && t < f.until_s && !frozen[k]) {
+      // Stuck: from now on it reads what it reads now.
+      for (const auto& w : whiskerReadings(fault_robot[k]))
+        if (w.name == f.whisker) frozen[k] = w;
+    } else if (t >= f.until_s && frozen[k]) {
+      frozen[k].reset();
+    }
+  }
+}
+
+std::vector<WhiskerReading> World::trueWhiskers(int robot) const { return impl_->whiskerReadings(robot); }
+
+std::vector<WhiskerReading> World::Impl::whiskerReadings(int robot) const {
+  const Impl& m = *this;
   const RobotRt& r = m.robot(robot);
   const Pose2 p = m.pose(robot);
   const double c = std::cos(p.theta), s = std::sin(p.theta);

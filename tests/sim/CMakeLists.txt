@@ -8,6 +8,7 @@ cleaning_test(sim_world_test
     test_camera.cpp
     test_map.cpp
     test_determinism.cpp
+    test_flo_meter.cpp
   DEPS sim_world
   LABEL unit
   TIMEOUT 300)
