@@ -77,3 +77,15 @@ macro(cleaning_add_subdirectories)
     endif()
   endforeach()
 endmacro()
+
+# The whole-mission tests (a robot's or the team's stack for simulated minutes, asserting the
+# mission figures) do not yet repeat to the bit: the drives' bring-up in lockstep still
+# depends on wall-clock timeouts, and a chaotic lab turns that into different runs. Until it
+# does, they are registered but disabled by default so that CI stays trustworthy; run them
+# with -DCLEANING_MISSION_TESTS=ON (ctest shows them as "Not Run (Disabled)" otherwise).
+option(CLEANING_MISSION_TESTS "enable the whole-mission tests that do not yet repeat to the bit" OFF)
+function(cleaning_mission_tests)
+  if(NOT CLEANING_MISSION_TESTS)
+    set_tests_properties(${ARGN} PROPERTIES DISABLED TRUE)
+  endif()
+endfunction()

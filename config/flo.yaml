@@ -1,8 +1,64 @@
 # flo: the controller
 control_hz: 100
-lockstep_settle_timeout_s: 0.05   # lockstep: longest wait for the drives' answers in a tick
+start_s: 0.0                      # s of its clock before Flo moves (0: as soon as its drives are up,
+                                  # at 0.33 to 0.40 s: runs do not repeat to the bit, see the note)
+lockstep_settle_timeout_s: 0.5    # lockstep: longest wait for the drives' answers in a tick (a loaded
+                                  # machine takes more than 50 ms, and a tick without them does not repeat)
+network: networks/flo.yaml        # relative to config/
 motor_bus:                        # the CANopen master (robots/motor/master)
   wheel_radius: 0.05              # m, as the sim's robot
   wheel_base: 0.34                # m
   odometry_variance_per_metre: 1.0e-4
   max_wheel_velocity: 20.0        # rad/s
+whiskers:                         # as the sim's Flo (sim/world/scenario.cpp defaultRobot)
+  front_x: 0.12                   # m, left_front mount along the robot
+  rear_x: -0.12                   # m, left_rear
+  mount_y: 0.18                   # m, both to the left of the centre
+  touch_deflection: 0.02          # above this a whisker touches
+  front_hit_deflection: 0.5       # a front whisker bent this far is FrontHit (less: Follow turns)
+  wall_hold_s: 0.3                # ObstacleOnLeft held after the last contact
+wall:                             # wall following (paper 2.1)
+  set_distance_m: 0.29            # centre to wall: the brush (y to +0.30 m) reaches the wall
+  speed_m_s: 0.2
+  max_turn_rad_s: 1.5
+  pid: {kp: 12.0, ki: 1.0, kd: 12.0, i_limit: 0.05}   # on distance error (m), rate from the filter
+  filter: {q_d: 1.0e-4, q_psi: 4.0e-3, q_odo: 0.05, r_whisker: 4.0e-6, gate: 9.0}
+brush:
+  sweep_rad_s: 20.0               # > 1 rad/s lowers the brush (drive_node)
+  x_m: -0.25                      # brush centre in the robot frame: where a pile is left
+  y_m: 0.05
+dump:
+  turn_away_rad: 1.5708
+  turn_back_rad: 2.3562
+  speed_m_s: 0.2
+  turn_rate_rad_s: 1.0
+  min_travel_m: 0.55
+  max_travel_m: 2.0               # without open floor by then: turn and try another line
+  sonar_clearance_m: 0.6
+  front_block_m: 0.35
+seek:
+  speed_m_s: 0.2
+  hit_turn_s: 0.8                 # turning right on the spot after a front hit
+  corner_memory_s: 4.0
+  corner_speed_m_s: 0.12
+  corner_turn_rad_s: 0.7
+  inner_corner_creep_m_s: 0.03    # Follow: creeping while turning right at a front contact
+  inner_corner_hold_s: 0.6        # and on turning this long after the front is free (no wall estimate meanwhile)
+  island_travel_m: 10.0           # a full left turn within this while following: furniture, leave it
+stop:
+  reverse_speed_m_s: 0.06
+  turn_rad_s: 0.9
+  front_sonar_m: 0.12
+  hold_s: 0.5                     # FrontHit held this long after the hit: Stop backs off 3 cm
+landmarks:                        # whisker feature detectors (robots/flo/landmarks.hpp)
+  wall_length_m: 1.0              # followed this far along one line: a wall
+  corner_window_m: 1.5            # travel between two walls that makes a corner
+  pole_nearer_m: 0.03             # a whisker this much nearer than the wall feels a pole
+  pole_span_m: 0.12               # contacts spread no wider than this are a pole
+  door_gap_min_m: 0.6             # a gap in one line this wide is a door
+  door_gap_max_m: 1.2
+  angle_tol_rad: 0.6              # around 90, 180 and 0 deg between two walls
+abba:                             # the network on LCM (robots/abba/lcm)
+  state_hz: 10                    # ABBA_STATE_FLO
+  learnt_file: ""                 # scripts/launch gives each run its own (<out>/flo.learnt.yaml)
+  save_period_s: 30               # sim or wall seconds of the unit's clock; and on stop

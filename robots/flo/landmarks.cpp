@@ -1,0 +1,226 @@
+#include "robots/flo/landmarks.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <tuple>
+
+namespace flo {
+namespace {
+
+double wrap(double a) { return std::remainder(a, 2 * M_PI); }
+
+// Where the lines (p1, a1) and (p2, a2) meet; nullopt when nearly parallel.
+std::optional<std::pair<double, double>> meet(double x1, double y1, double a1, double x2, double y2, double a2) {
+  const double ux = std::cos(a1), uy = std::sin(a1), vx = std::cos(a2), vy = std::sin(a2);
+  const double den = ux * vy - uy * vx;
+  if (std::abs(den) < 0.2) return std::nullopt;
+  const double t = ((x2 - x1) * vy - (y2 - y1) * vx) / den;
+  return std::make_pair(x1 + t * ux, y1 + t * uy);
+}
+
+}  // namespace
+
+std::vector<Landmark> LandmarkDetector::update(const Input& in) {
+  if (first_) {
+    last_x_ = in.x, last_y_ = in.y;
+    first_ = false;
+  }
+  s_ += std::hypot(in.x - last_x_, in.y - last_y_);
+  last_x_ = in.x, last_y_ = in.y;
+  std::vector<Landmark> out;
+  std::erase_if(inner_ahead_, [&](const Touch& t) { return s_ - t.s > 3.0; });
+  wall_update(in, out);
+  pole_update(in, in.filter_valid, out);
+  return out;
+}
+
+void LandmarkDetector::wall_update(const Input& in, std::vector<Landmark>& out) {
+  const double c = std::cos(in.theta), s = std::sin(in.theta);
+  auto contact = [&](double mx, double dist) {
+    return std::make_pair(in.x + c * mx - s * (cfg_.mount_y + dist), in.y + s * mx + c * (cfg_.mount_y + dist));
+  };
+  // A line followed less than min_line is no wall to judge by (a touch on the way round
+  // a corner): the last established one stays the reference.
+  auto end_line = [&](bool front) {
+    if (cur_->hi - cur_->lo >= cfg_.min_line) {
+      prev_ = cur_;
+      front_seen_ = prev_->front_ended || front;
+    } else {
+      front_seen_ = front_seen_ || cur_->front_ended || front;
+    }
+    cur_.reset();
+  };
+  // Both front whiskers on a surface across the wall just followed: the corner ahead is
+  // where the two lines meet (reported once; the turn round it then reports nothing new).
+  const Line* ref = cur_ && cur_->hi - cur_->lo >= cfg_.min_line ? &*cur_
+                    : prev_ && s_ - prev_->end_s < 0.5         ? &*prev_
+                                                                : nullptr;
+  if (in.fl_touch && in.fr_touch && ref) {
+    const double ax = in.x + c * (cfg_.fwd_x + in.fl_m) - s * cfg_.fwd_y, ay = in.y + s * (cfg_.fwd_x + in.fl_m) + c * cfg_.fwd_y;
+    const double bx = in.x + c * (cfg_.fwd_x + in.fr_m) + s * cfg_.fwd_y, by = in.y + s * (cfg_.fwd_x + in.fr_m) - c * cfg_.fwd_y;
+    const double ahead = std::atan2(ay - by, ax - bx);  // from the right contact to the left one
+    if (std::abs(wrap(ahead - (ref->alpha + M_PI / 2))) < cfg_.angle_tol / 2)
+      if (auto m = meet(ref->fx, ref->fy, ref->alpha, bx, by, ahead); m && !inner_seen(m->first, m->second)) {
+        out.push_back({"inner_corner", 0.9, m->first, m->second, ref->alpha});
+        inner_ahead_.push_back({m->first, m->second, s_, 0});
+      }
+  }
+  if (!in.filter_valid) {
+    if (cur_) end_line(false);
+    if (in.front_contact) front_seen_ = true;
+    return;
+  }
+  const double alpha = wrap(in.theta - in.psi);
+  const double fx = in.x - in.d * std::sin(alpha), fy = in.y + in.d * std::cos(alpha);
+  if (cur_) {
+    const double perp = -(fx - cur_->fx) * std::sin(cur_->alpha) + (fy - cur_->fy) * std::cos(cur_->alpha);
+    if (std::abs(wrap(alpha - cur_->alpha)) > 0.2 || std::abs(perp) > 0.05) {
+      // A new wall without a gap in contact (the filter started again from the whiskers).
+      end_line(in.front_contact);
+    }
+  }
+  if (!cur_) cur_ = Line{fx, fy, alpha, s_, s_, fx, fy, false, false, fx, fy, 0, 0};
+  Line& l = *cur_;
+
+  l.fx = fx, l.fy = fy, l.alpha = alpha, l.end_s = s_;
+  const double u = (fx - l.x0) * std::cos(alpha) + (fy - l.y0) * std::sin(alpha);
+  l.lo = std::min(l.lo, u), l.hi = std::max(l.hi, u);
+  // The new wall, once established, against the last one: what lay between them.
+  if (prev_ && cur_->hi - cur_->lo >= cfg_.min_line) {
+    {
+      const Line& p = *prev_;
+      const double turn = wrap(alpha - p.alpha);
+      const double gap = cur_->start_s - p.end_s;
+      const double tol = cfg_.angle_tol;
+      if (std::abs(turn + M_PI / 2) < tol && gap <= cfg_.corner_window) {
+        if (auto m = meet(p.fx, p.fy, p.alpha, fx, fy, alpha)) {
+          if (!inner_seen(m->first, m->second))
+            out.push_back({"inner_corner", front_seen_ ? 0.9 : 0.6, m->first, m->second, alpha});
+          inner_ = Corner{m->first, m->second, p.alpha, s_};
+        }
+      } else if (std::abs(turn - M_PI / 2) < tol && gap <= cfg_.corner_window + 1.0) {
+        if (auto m = meet(p.fx, p.fy, p.alpha, fx, fy, alpha))
+          out.push_back({"outer_corner", front_seen_ ? 0.6 : 0.9, m->first, m->second, alpha});
+      } else if (std::abs(std::abs(turn) - M_PI) < tol && gap <= cfg_.corner_window + 1.0) {
+        out.push_back({"outer_corner", 0.7, p.lx, p.ly, p.alpha});
+        // A thin end a door's width from an inner corner: an open door's leaf; the gap it
+        // opened lies along the wall before the corner.
+        if (inner_ && s_ - inner_->s < 2 * cfg_.door_gap_max + cfg_.corner_window) {
+          const double leaf = std::hypot(p.lx - inner_->x, p.ly - inner_->y);
+          if (leaf >= cfg_.door_gap_min && leaf <= cfg_.door_gap_max)
+            out.push_back({"door", 0.7, inner_->x + 0.5 * leaf * std::cos(inner_->alpha),
+                           inner_->y + 0.5 * leaf * std::sin(inner_->alpha), inner_->alpha});
+          inner_.reset();
+        }
+      } else if (std::abs(turn) < tol / 2) {
+        const double perp = -(fx - p.fx) * std::sin(p.alpha) + (fy - p.fy) * std::cos(p.alpha);
+        const double along = (fx - p.lx) * std::cos(p.alpha) + (fy - p.ly) * std::sin(p.alpha);
+        if (std::abs(perp) < 0.1 && along >= cfg_.door_gap_min && along <= cfg_.door_gap_max)
+          out.push_back({"door", 0.8, p.lx + 0.5 * along * std::cos(p.alpha), p.ly + 0.5 * along * std::sin(p.alpha),
+                         p.alpha});
+      }
+      prev_.reset();
+    }
+  }
+  // The last contact on this wall (not one with something nearer, a pole).
+  auto on_wall = [&](double mx, double dist) {
+    const double expected = (in.d - mx * std::sin(in.psi) - cfg_.mount_y * std::cos(in.psi)) / std::cos(in.psi);
+    return std::abs(dist - expected) < cfg_.pole_nearer;
+  };
+  if (in.front_touch && on_wall(cfg_.front_x, in.front_m)) std::tie(l.lx, l.ly) = contact(cfg_.front_x, in.front_m);
+  else if (in.rear_touch && on_wall(cfg_.rear_x, in.rear_m)) std::tie(l.lx, l.ly) = contact(cfg_.rear_x, in.rear_m);
+  if (in.front_contact) l.front_ended = true;
+  if (!l.reported && l.hi - l.lo >= cfg_.wall_length) {
+    l.reported = true;
+    out.push_back({"wall", 0.9, fx, fy, alpha});
+  }
+}
+
+bool LandmarkDetector::inner_seen(double x, double y) const {
+  for (const auto& t : inner_ahead_)
+    if (s_ - t.s < 3.0 && std::hypot(t.x - x, t.y - y) < 0.4) return true;
+  return false;
+}
+
+bool LandmarkDetector::off_walls(double x, double y) const {
+  // A wall's end the whisker slides off (an outer corner) also gives a point contact: a
+  // pole stands clear of the walls just followed.
+  for (const auto* l : {cur_ ? &*cur_ : nullptr, prev_ ? &*prev_ : nullptr}) {
+    if (!l) continue;
+    const double perp = -(x - l->fx) * std::sin(l->alpha) + (y - l->fy) * std::cos(l->alpha);
+    if (std::abs(perp) < 0.025) return false;
+    if (l == &*prev_ && std::hypot(x - l->lx, y - l->ly) < 0.1) return false;  // the end of the last wall
+  }
+  return true;
+}
+
+void LandmarkDetector::report_pole(double x, double y, double confidence, std::vector<Landmark>& out) {
+  std::erase_if(poles_, [&](const Touch& t) { return s_ - t.s > 2.0; });
+  for (const auto& t : poles_)
+    if (std::hypot(t.x - x, t.y - y) < 0.2) return;
+  poles_.push_back({x, y, s_});
+  out.push_back({"pole", confidence, x, y, 0.0});
+}
+
+void LandmarkDetector::pole_update(const Input& in, bool wall, std::vector<Landmark>& out) {
+  const double c = std::cos(in.theta), s = std::sin(in.theta);
+  auto point = [&](double mx, double dist) {
+    return std::make_pair(in.x + c * mx - s * (cfg_.mount_y + dist), in.y + s * mx + c * (cfg_.mount_y + dist));
+  };
+  if (!wall) {
+    pole_.reset();
+    pole_too_wide_ = false;
+    std::erase_if(front_hist_, [&](const Touch& t) { return s_ - t.s > 0.6; });
+    if (in.front_touch && !in.rear_touch) {
+      const auto [px, py] = point(cfg_.front_x, in.front_m);
+      front_hist_.push_back({px, py, s_, in.theta});
+    } else if (in.rear_touch && !in.front_touch) {
+      const auto [qx, qy] = point(cfg_.rear_x, in.rear_m);
+      for (const auto& t : front_hist_)
+        // Driven past it (not pivoting round a corner, where both whiskers touch it too).
+        if (s_ - t.s >= 0.15 && std::hypot(t.x - qx, t.y - qy) < 0.04 && std::abs(wrap(in.theta - t.theta)) < 0.35 &&
+            off_walls(qx, qy)) {
+          report_pole(qx, qy, 0.7, out);
+          break;
+        }
+    }
+    return;
+  }
+  front_hist_.clear();
+  // With a wall: something much nearer than it, over a span no wider than a leg.
+  WallFilterConfig fc;
+  fc.front_x = cfg_.front_x, fc.rear_x = cfg_.rear_x, fc.mount_y = cfg_.mount_y;
+  WallFilter f(fc);
+  f.set(WallFilter::Vec(in.d, in.psi), WallFilter::Mat::Identity());
+  bool near = false;
+  bool back_on_wall = false;  // a whisker that felt the pole feels the wall again
+  auto consider = [&](bool touch, double mx, double dist, bool is_front) {
+    if (!touch) return;
+    if (dist >= f.expected(mx) - cfg_.pole_nearer) {
+      if (pole_ && (is_front ? pole_->front : pole_->rear) && std::abs(dist - f.expected(mx)) < cfg_.pole_nearer)
+        back_on_wall = true;
+      return;
+    }
+    near = true;
+    const auto [px, py] = point(mx, dist);
+    if (!pole_) pole_ = Cluster{{}, 1e9, 0, 0, s_, false};
+    (is_front ? pole_->front : pole_->rear) = true;
+    pole_->pts.emplace_back(px, py);
+    if (dist < pole_->nearest) pole_->nearest = dist, pole_->nx = px, pole_->ny = py;
+  };
+  consider(in.front_touch, cfg_.front_x, in.front_m, true);
+  consider(in.rear_touch, cfg_.rear_x, in.rear_m, false);
+  if (!pole_) return;
+  double spread = 0;
+  for (const auto& [px, py] : pole_->pts) spread = std::max(spread, std::hypot(px - pole_->nx, py - pole_->ny));
+  if (spread > cfg_.pole_span) pole_too_wide_ = true;
+  if (!near) {
+    // The wall goes on behind it (at a corner the whisker would find no wall, or another).
+    if (!pole_->reported && !pole_too_wide_ && pole_->pts.size() >= 3 && back_on_wall && off_walls(pole_->nx, pole_->ny))
+      report_pole(pole_->nx, pole_->ny, 0.9, out);
+    pole_.reset();
+    pole_too_wide_ = false;
+  }
+}
+
+}  // namespace flo

@@ -1,0 +1,38 @@
+# Flo's controller: filter, PID, whisker monitor and landmark detectors against worked
+# numbers and scripted runs, the announcements, and the brain in the world in-process.
+cleaning_test(flo_control_tests
+  SOURCES test_wall_filter.cpp test_pid.cpp test_announce.cpp test_whisker_monitor.cpp test_landmarks.cpp
+  DEPS flo_control LABEL unit TIMEOUT 60)
+cleaning_test(flo_closed_loop_tests
+  SOURCES test_closed_loop.cpp
+  DEPS flo_control sim_world LABEL unit TIMEOUT 300)
+
+# The whole Flo stack through the launcher (sim, drive_flo, unix_host, flo): on udpmc in a
+# network namespace of its own (10 simulated minutes in lockstep, about a minute), and on
+# vcan (scripts/launch runs it on a kernel CAN stack, user-mode Linux where this kernel has
+# none: slower, so two simulated minutes). And Flo's faults.
+set(flo_py ${CMAKE_SOURCE_DIR}/.venv/bin/python -m pytest -q -s -p no:cacheprovider)
+add_test(NAME flo_stack.udpmc
+  COMMAND ${CMAKE_SOURCE_DIR}/scripts/netns-run ${flo_py} ${CMAKE_CURRENT_SOURCE_DIR}/test_flo_stack.py
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+set_tests_properties(flo_stack.udpmc PROPERTIES LABELS integration TIMEOUT 400
+  ENVIRONMENT "CLEANING_BUILD_DIR=${CMAKE_BINARY_DIR};FLO_CAN=udpmc;FLO_DURATION=600;PYTHONDONTWRITEBYTECODE=1")
+add_test(NAME flo_stack.vcan
+  COMMAND ${flo_py} ${CMAKE_CURRENT_SOURCE_DIR}/test_flo_stack.py
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+set_tests_properties(flo_stack.vcan PROPERTIES LABELS vcan TIMEOUT 600
+  ENVIRONMENT "CLEANING_BUILD_DIR=${CMAKE_BINARY_DIR};FLO_CAN=vcan;FLO_DURATION=120;PYTHONDONTWRITEBYTECODE=1")
+add_test(NAME flo_faults.stuck_whisker
+  COMMAND ${CMAKE_SOURCE_DIR}/scripts/netns-run ${flo_py}
+          ${CMAKE_CURRENT_SOURCE_DIR}/test_flo_faults.py::test_stuck_whisker_is_noticed_and_flo_stops
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+set_tests_properties(flo_faults.stuck_whisker PROPERTIES LABELS integration TIMEOUT 300
+  ENVIRONMENT "CLEANING_BUILD_DIR=${CMAKE_BINARY_DIR};PYTHONDONTWRITEBYTECODE=1")
+# Real time: wants the machine to itself.
+add_test(NAME flo_faults.drive_node_killed
+  COMMAND ${CMAKE_SOURCE_DIR}/scripts/netns-run ${flo_py}
+          ${CMAKE_CURRENT_SOURCE_DIR}/test_flo_faults.py::test_drive_node_killed_flo_stops_and_carries_on
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+set_tests_properties(flo_faults.drive_node_killed PROPERTIES LABELS integration TIMEOUT 300 RUN_SERIAL TRUE
+  ENVIRONMENT "CLEANING_BUILD_DIR=${CMAKE_BINARY_DIR};PYTHONDONTWRITEBYTECODE=1")
+cleaning_mission_tests(flo_stack.udpmc flo_stack.vcan)

@@ -1,0 +1,25 @@
+// The "pile" payload: 12 bytes, three little-endian float32 (x forward, y left, age).
+#include <gtest/gtest.h>
+
+#include "robots/flo/announce.hpp"
+
+namespace {
+
+TEST(Announce, PilePayloadBytes) {
+  // 1.0f = 0x3F800000, -2.0f = 0xC0000000, 0.5f = 0x3F000000, little-endian.
+  const auto b = flo::encode_pile({1.0f, -2.0f, 0.5f});
+  const std::vector<unsigned char> want{0x00, 0x00, 0x80, 0x3F, 0x00, 0x00, 0x00, 0xC0, 0x00, 0x00, 0x00, 0x3F};
+  EXPECT_EQ(b, want);
+  const auto p = flo::decode_pile(b);
+  ASSERT_TRUE(p.has_value());
+  EXPECT_EQ(p->x_m, 1.0f);
+  EXPECT_EQ(p->y_m, -2.0f);
+  EXPECT_EQ(p->age_s, 0.5f);
+}
+
+TEST(Announce, WrongSizeIsRejected) {
+  EXPECT_FALSE(flo::decode_pile({1, 2, 3}).has_value());
+  EXPECT_FALSE(flo::decode_pile({}).has_value());
+}
+
+}  // namespace

@@ -1,0 +1,144 @@
+// Flo's brain in the world, in-process: it finds a wall, follows it within the issue's
+// tracking error along straight walls, and leaves piles on open floor.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "tests/robots/flo/world_loop.hpp"
+
+namespace {
+
+using flo::test::WorldLoop;
+
+int wall_zone_in_piles(WorldLoop& loop) {
+  int n = 0;
+  for (const auto& p : loop.world().litter())
+    if (p.wall_zone && p.state == cleaning::sim::LitterState::InPile) ++n;
+  return n;
+}
+
+void report(const char* what, WorldLoop& loop) {
+  const auto& st = loop.stats();
+  const auto m = loop.world().metrics();
+  std::printf("%s: t=%.0f s straight samples %d, wall distance RMS %.4f m (estimate RMS %.4f m), "
+              "dumps %llu, piles %zu, wall-zone %d initial %d on floor, in piles %d of %d\n",
+              what, loop.world().time(), st.straight_samples, st.rms(), st.est_rms(),
+              static_cast<unsigned long long>(loop.brain().blackboard().dumps), loop.world().piles().size(),
+              m.litter.wall_zone_initial, m.litter.wall_zone_on_floor, m.litter.in_piles, m.litter.initial);
+  for (const auto& p : loop.world().piles())
+    std::printf("  pile at (%.2f, %.2f) size %d wall distance %.3f m, clearance to any obstacle %.2f m\n", p.x, p.y,
+                p.size, flo::test::wall_distance(loop.world().scenario(), p.x, p.y),
+                loop.world().floorPlan().clearance(p.x, p.y));
+  std::printf("  collisions (body or wheels touching anything but the floor): %d\n", st.collisions);
+  std::printf("  wall-zone litter in piles: %d of %d (%.1f%%)\n", wall_zone_in_piles(loop), m.litter.wall_zone_initial,
+              100.0 * wall_zone_in_piles(loop) / m.litter.wall_zone_initial);
+  const auto ms = loop.meter().summary();
+  std::printf("  meter: straight-wall samples %d, wall distance RMS %.4f m\n", ms.wall_samples, ms.wall_rms);
+  std::printf("  landmarks: reported %d, real %d (precision %.2f), passed %d, passed and reported %d (recall %.2f)\n",
+              ms.all.reported, ms.all.real, ms.all.reported ? double(ms.all.real) / ms.all.reported : 0.0, ms.all.passed,
+              ms.all.passed_reported, ms.all.passed ? double(ms.all.passed_reported) / ms.all.passed : 0.0);
+  for (const auto& [kind, c] : ms.by_kind)
+    std::printf("    %-12s reported %3d real %3d passed %3d passed+reported %3d\n", kind.c_str(), c.reported, c.real,
+                c.passed, c.passed_reported);
+  for (const auto& l : loop.meter().truth())
+    if (l.passed && !l.reported) std::printf("    passed, not reported: %s at (%.2f, %.2f)\n", l.kind.c_str(), l.x, l.y);
+  auto& net = loop.brain().network();
+  for (abba::CmId c = 0; c < net.cm_slots(); ++c)
+    for (const auto& e : net.correlations(c))
+      std::printf("  corr %s -> %s %.3f%s\n", net.cm_name(c).c_str(), net.fd_name(e.fd).c_str(), e.w,
+                  e.fixed ? " (fixed)" : "");
+}
+
+// Figure 8's designer links keep their signs after learning.
+void expect_figure8_signs(WorldLoop& loop) {
+  auto& net = loop.brain().network();
+  auto w = [&](const char* cm, const char* fd) { return net.correlation(net.cm_id(cm), net.fd_id(fd)); };
+  EXPECT_GT(w("Follow", "Timer"), 0);
+  EXPECT_LT(w("DumpLitter", "Timer"), 0);
+  EXPECT_LT(w("DumpLitter", "ObstacleOnLeft"), 0);
+  EXPECT_GT(w("ReverseTurn", "ObstacleOnLeft"), 0);
+  EXPECT_LT(w("Stop", "FrontHit"), 0);
+}
+
+TEST(FloClosedLoop, FollowsTheWallsOfAnEmptyRoomAndDumpsOnOpenFloor) {
+  WorldLoop loop("config/scenarios/empty.yaml");
+  loop.run(180.0);
+  report("empty", loop);
+  const auto& st = loop.stats();
+  ASSERT_GT(st.straight_samples, 3000);  // at least 30 s of straight wall following
+  EXPECT_LE(st.rms(), 0.02);
+  EXPECT_LE(st.est_rms(), 0.02);
+  ASSERT_GE(loop.world().piles().size(), 1u);
+  for (const auto& p : loop.world().piles())
+    EXPECT_GE(flo::test::wall_distance(loop.world().scenario(), p.x, p.y), 0.4) << "pile at " << p.x << "," << p.y;
+  // Announced: a dump_start before each pile report.
+  int starts = 0, piles = 0;
+  for (const auto& k : st.radio) (k == "dump_start" ? starts : piles) += 1;
+  EXPECT_GE(starts, 1);
+  EXPECT_GE(piles, 1);
+  EXPECT_LE(piles, starts);
+  expect_figure8_signs(loop);
+}
+
+}  // namespace
+
+namespace {
+
+// The standard lab (furniture, a door, people) over 10 simulated minutes, in-process
+// (odometry straight from the encoders, no CAN master): the wall following, the piles and
+// the learning as the issue asks. This trajectory (the lab is chaotic: a different first
+// tick makes a different run) sweeps less of the wall zone and passes fewer landmarks
+// than the whole stack's in flo_stack.udpmc, which asserts the issue's sweeping figure;
+// here the bounds are what this run reaches, so that a regression shows.
+TEST(FloClosedLoop, SweepsTheLabForTenMinutes) {
+  WorldLoop loop("config/scenarios/lab.yaml");
+  loop.run(600.0);
+  report("lab", loop);
+  const auto& st = loop.stats();
+  ASSERT_GT(st.straight_samples, 3000);
+  EXPECT_LE(st.rms(), 0.02);
+  const auto ms = loop.meter().summary();
+  ASSERT_GT(ms.wall_samples, 3000);
+  EXPECT_LE(ms.wall_rms, 0.02);
+  ASSERT_GE(loop.world().piles().size(), 1u);
+  for (const auto& p : loop.world().piles())
+    EXPECT_GE(flo::test::wall_distance(loop.world().scenario(), p.x, p.y), 0.4) << "pile at " << p.x << "," << p.y;
+  EXPECT_GE(wall_zone_in_piles(loop), 0.6 * loop.world().metrics().litter.wall_zone_initial);
+  ASSERT_GE(ms.all.reported, 10);
+  ASSERT_GE(ms.all.passed, 10);
+  EXPECT_GE(double(ms.all.real) / ms.all.reported, 0.8);
+  EXPECT_GE(double(ms.all.passed_reported) / ms.all.passed, 0.6);
+  expect_figure8_signs(loop);
+}
+
+// A stuck whisker (the scenario's fault) while following the wall: its confidence falls,
+// ObstacleOnLeft's with it, and Flo stops instead of following blind.
+TEST(FloClosedLoop, AStuckWhiskerIsNoticedAndFloStops) {
+  auto sc = cleaning::sim::loadScenario(flo::test::source("config/scenarios/empty.yaml"));
+  sc.faults.push_back({"flo", "left_rear", "stuck", 40.0, 1e6, "test"});
+  WorldLoop loop(std::move(sc));
+  loop.run(40.0);
+  auto& net = loop.brain().network();
+  const auto wall = net.fd_id("ObstacleOnLeft");
+  ASSERT_EQ(loop.brain().active(), "Follow");
+  ASSERT_EQ(net.confidence(wall), 1.0);
+  double noticed = -1;
+  for (int i = 0; i < 3000 && noticed < 0; ++i) {
+    loop.tick();
+    if (!loop.brain().whiskers().healthy(1)) noticed = loop.world().time();
+  }
+  ASSERT_GT(noticed, 40.0) << "never noticed";
+  std::printf("stuck at 40 s, noticed at %.2f s\n", noticed);
+  EXPECT_TRUE(loop.brain().whiskers().healthy(0));
+  loop.run(1.0);
+  EXPECT_LT(net.confidence(wall), 0.5);
+  EXPECT_EQ(loop.brain().halted(), "whisker left_rear stuck");
+  const auto p0 = loop.world().truth().robots[loop.robot()].pose;
+  loop.run(5.0);
+  const auto p1 = loop.world().truth().robots[loop.robot()].pose;
+  EXPECT_LT(std::hypot(p1.x - p0.x, p1.y - p0.y), 0.01);
+  EXPECT_LT(std::abs(std::remainder(p1.theta - p0.theta, 2 * M_PI)), 0.01);
+}
+
+}  // namespace

@@ -1,0 +1,110 @@
+"""Flo's faults, through scripts/launch on the lab (run inside scripts/netns-run):
+- a stuck whisker (the scenario's `faults:`): the ObstacleOnLeft FD's confidence falls and
+  Flo stops instead of following walls blind (lockstep);
+- drive_flo killed: Flo's wheels stop within two heartbeat times (2 x 100 ms), Flo reports
+  its motors not ready, and when the launcher has restarted drive_flo Flo carries on (real
+  time, the only way a process can be gone while the clock runs)."""
+import os
+import signal
+import subprocess
+import time
+
+import yaml
+
+import flo_run
+
+FAULT_AT = 30.0
+
+
+def test_stuck_whisker_is_noticed_and_flo_stops(tmp_path):
+    sc = yaml.safe_load(open(flo_run.LAB))
+    sc["faults"] = [{"robot": "flo", "whisker": "left_rear", "mode": "stuck", "at_s": FAULT_AT}]
+    path = str(tmp_path / "lab_stuck_whisker.yaml")
+    with open(path, "w") as f:
+        yaml.safe_dump(sc, f)
+    out = str(tmp_path / "run")
+    rep = flo_run.launch(out, 60, scenario=path, extra=["--lockstep"])
+    for name, p in rep["processes"].items():
+        assert p["exit_status"] == 0 and not p["deaths"], (name, p)
+
+    cl = flo_run.types()
+    conf, states = [], []
+    for ch, m in flo_run.events(out, {"ABBA_STATE_FLO": cl.abba_state_t, "HEALTH": cl.health_t}):
+        if ch == "ABBA_STATE_FLO":
+            fds = {m.fd[i]: m.confidence[i] for i in range(m.n_fd)}
+            conf.append((m.utime * 1e-6, fds["ObstacleOnLeft"]))
+        elif m.name == "flo":
+            states.append((m.utime * 1e-6, m.state, m.detail))
+    before = [c for t, c in conf if 10 < t < FAULT_AT]
+    assert max(before) == 1.0, "Flo was not following a wall before the fault"
+    # Noticed: the wall condition's confidence falls below the threshold (0.5) and stays.
+    fell = [t for t, c in conf if t > FAULT_AT and c < 0.5]
+    assert fell, "ObstacleOnLeft's confidence never fell"
+    t_noticed = fell[0]
+    print(f"\nstuck at {FAULT_AT} s, noticed at {t_noticed:.2f} s; ObstacleOnLeft afterwards "
+          f"max {max(c for t, c in conf if t > t_noticed + 1):.2f}")
+    assert t_noticed < FAULT_AT + 15
+    assert all(c < 0.5 for t, c in conf if t > t_noticed + 1)
+    # Flo stops (and says why) instead of driving blind.
+    track = flo_run.flo_truth(out)
+    after = [v for t, v, w in flo_run.speeds(track) if t > t_noticed + 0.5]
+    assert after and max(after) < 0.01, max(after)
+    assert any(s == "degraded" and "whisker left_rear stuck" in d for t, s, d in states if t > t_noticed)
+
+
+def test_drive_node_killed_flo_stops_and_carries_on(tmp_path):
+    # drive_flo first hangs for 2 s (SIGSTOP: no heartbeat, no wheel commands: the
+    # heartbeat supervision's case), then is killed (SIGKILL) and restarted by the launcher.
+    out = os.environ.get("FLO_KEEP_RUN") or str(tmp_path / "run")
+    proc = flo_run.launch(out, 40, extra=["--rtf", "1"], popen=True)
+    try:
+        time.sleep(17)  # Flo is following the west wall by then
+        pid = int(subprocess.check_output(["pgrep", "-P", str(proc.pid), "-f", "drive_node --name drive_flo"]).split()[0])
+        os.kill(pid, signal.SIGSTOP)
+        time.sleep(2)
+        os.kill(pid, signal.SIGCONT)
+        time.sleep(6)
+        os.kill(pid, signal.SIGKILL)
+        stdout, _ = proc.communicate(timeout=120)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+    rep = flo_run.report(out)
+    assert rep["processes"]["drive_flo"]["restarts"] == 1, rep["processes"]["drive_flo"]
+    assert rep["processes"]["drive_flo"]["deaths"] == [-9], rep["processes"]["drive_flo"]
+    for name in ("sim", "flo", "unix_host"):
+        p = rep["processes"][name]
+        assert p["exit_status"] == 0 and not p["deaths"], (name, p)
+
+    cl = flo_run.types()
+    cmds, states = [], []
+    for ch, m in flo_run.events(out, {"DRIVE_CMD_FLO": cl.drive_command_t, "HEALTH": cl.health_t}):
+        if ch == "DRIVE_CMD_FLO":
+            cmds.append(m.utime * 1e-6)
+        elif m.name == "flo":
+            states.append((m.utime * 1e-6, m.state, m.detail))
+    gaps = [(a, b) for a, b in zip(cmds, cmds[1:]) if b - a > 0.5]
+    assert len(gaps) == 1, gaps  # the hang (the kill's gap is shorter than the restart)
+    t_gone, t_back = gaps[0]
+    sp = flo_run.speeds(flo_run.flo_truth(out))
+    before = [v for t, v, w in sp if t_gone - 3 < t < t_gone]
+    stopped = [max(v, w * 0.17) for t, v, w in sp if t_gone + 0.2 <= t < t_back]
+    resumed = [v for t, v, w in sp if t_back < t < t_back + 4]
+    print(f"\ndrive_flo hung from {t_gone:.2f} to {t_back:.2f} s (sim); Flo's speed before {max(before):.3f} m/s, "
+          f"from 0.2 s after {max(stopped) if stopped else float('nan'):.4f} m/s, after {max(resumed):.3f} m/s")
+    assert max(before) > 0.05, "Flo was not moving before"
+    assert stopped and max(stopped) < 0.01, "Flo did not stop within two heartbeat times"
+    assert any(s == "degraded" and "motors" in d for t, s, d in states if t_gone < t < t_back + 1), states
+    assert max(resumed) > 0.05, "Flo did not carry on after the hang"
+    # The kill: Flo halts for the drives, and carries on once the restarted drive_flo is up.
+    log = open(os.path.join(out, "logs", "flo.log")).read().splitlines()
+    halts = [l for l in log if "halted: motors not ready" in l]
+    assert len(halts) >= 3, halts  # at start, at the hang, at the kill
+    t_kill = float(halts[-1].split("t=")[1].split()[0])
+    assert t_kill > t_back + 4
+    again = [float(l.split("t=")[1].split()[0]) for l in log if "moving again" in l]
+    assert any(t > t_kill for t in again)
+    later = [v for t, v, w in sp if t_kill + 1 < t < t_kill + 8]
+    print(f"drive_flo killed at {t_kill:.2f} s; Flo moving again at {min(t for t in again if t > t_kill):.2f} s, "
+          f"up to {max(later):.3f} m/s")
+    assert max(later) > 0.05, "Flo did not carry on after drive_flo's restart"

@@ -1,0 +1,119 @@
+// The landmark detectors on scripted runs past known geometry (metres, odometry frame).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "robots/flo/landmarks.hpp"
+
+namespace {
+
+using flo::Landmark;
+using flo::LandmarkDetector;
+
+struct Track {
+  LandmarkDetector det;
+  std::vector<Landmark> seen;
+  void step(const LandmarkDetector::Input& in) {
+    for (auto& l : det.update(in)) seen.push_back(l);
+  }
+  // Following a wall on the left at distance d, heading theta, from (x, y) for `len`
+  // metres in 2 mm steps; `leg(x, y)` may shorten the front whisker's reading.
+  void follow(double& x, double& y, double theta, double len, double d = 0.29, double front_m = 0.11,
+              double rear_m = 0.11) {
+    for (double s = 0; s < len; s += 0.002) {
+      LandmarkDetector::Input in;
+      in.x = x, in.y = y, in.theta = theta;
+      in.filter_valid = true, in.d = d, in.psi = 0;
+      in.front_touch = in.rear_touch = true;
+      in.front_m = front_m, in.rear_m = rear_m;
+      step(in);
+      x += 0.002 * std::cos(theta), y += 0.002 * std::sin(theta);
+    }
+  }
+  void lost(double x, double y, double theta, bool front_contact, int ticks = 20) {
+    for (int i = 0; i < ticks; ++i) {
+      LandmarkDetector::Input in;
+      in.x = x, in.y = y, in.theta = theta;
+      in.front_contact = front_contact;
+      step(in);
+    }
+  }
+  int count(const std::string& kind) const {
+    int n = 0;
+    for (const auto& l : seen) n += l.kind == kind;
+    return n;
+  }
+  const Landmark* first(const std::string& kind) const {
+    for (const auto& l : seen)
+      if (l.kind == kind) return &l;
+    return nullptr;
+  }
+};
+
+TEST(Landmarks, AWallFollowedForAMetreIsReportedOnce) {
+  Track r;
+  double x = 0, y = 0.71;
+  r.follow(x, y, 0.0, 2.5);  // the wall is y = 1.0
+  ASSERT_EQ(r.count("wall"), 1);
+  const auto* w = r.first("wall");
+  EXPECT_NEAR(w->y, 1.0, 1e-9);
+  EXPECT_NEAR(w->x, 1.0, 0.01);  // reported when 1 m had been followed
+  EXPECT_NEAR(w->heading, 0.0, 1e-9);
+  EXPECT_EQ(r.seen.size(), 1u);
+}
+
+TEST(Landmarks, AFrontContactAndARightTurnOntoANewWallIsAnInnerCorner) {
+  // Wall y = 1 up to the corner (2, 1), then wall x = 2 going down (-y).
+  Track r;
+  double x = 0.5, y = 0.71;
+  r.follow(x, y, 0.0, 1.2);
+  r.lost(x, y, -0.8, true);  // a front whisker touches; Flo turns right on the spot
+  double x2 = 1.71, y2 = 0.71;
+  r.follow(x2, y2, -M_PI / 2, 0.3);
+  ASSERT_EQ(r.count("inner_corner"), 1);
+  const auto* c = r.first("inner_corner");
+  EXPECT_NEAR(c->x, 2.0, 1e-6);
+  EXPECT_NEAR(c->y, 1.0, 1e-6);
+  EXPECT_GE(c->confidence, 0.9);
+  EXPECT_EQ(r.count("outer_corner"), 0);
+}
+
+TEST(Landmarks, LosingTheWallAndALeftTurnOntoTheNextIsAnOuterCorner) {
+  // Wall y = 1 ends at (2, 1) (its far side goes up, x = 2, towards +y).
+  Track r;
+  double x = 0.5, y = 0.71;
+  r.follow(x, y, 0.0, 1.3);
+  r.lost(x + 0.1, y + 0.1, 0.8, false);  // arcing left round the end
+  double x2 = 2.29, y2 = 1.2;            // now heading +y with the wall x = 2 on the left
+  r.follow(x2, y2, M_PI / 2, 0.3);
+  ASSERT_EQ(r.count("outer_corner"), 1);
+  const auto* c = r.first("outer_corner");
+  EXPECT_NEAR(c->x, 2.0, 1e-6);
+  EXPECT_NEAR(c->y, 1.0, 1e-6);
+}
+
+TEST(Landmarks, ALegBetweenTheWhiskerAndTheWallIsAPole) {
+  // A desk leg 5 cm in front of the wall y = 1 (its surface at y = 0.95) at x = 1.0:
+  // the front whisker (at x + 0.12) reads 0.06 m instead of 0.11 over 4 cm.
+  Track r;
+  double x = 0, y = 0.71;
+  r.follow(x, y, 0.0, 0.86);
+  r.follow(x, y, 0.0, 0.04, 0.29, 0.06, 0.11);
+  r.follow(x, y, 0.0, 0.3);
+  ASSERT_EQ(r.count("pole"), 1);
+  const auto* p = r.first("pole");
+  EXPECT_NEAR(p->y, 0.95, 1e-6);
+  EXPECT_NEAR(p->x, 0.86 + 0.12, 0.01);
+}
+
+TEST(Landmarks, AReadingNearerOverMoreThanALegIsNotAPole) {
+  // A box 40 cm wide in front of the wall: too wide for a leg.
+  Track r;
+  double x = 0, y = 0.71;
+  r.follow(x, y, 0.0, 0.5);
+  r.follow(x, y, 0.0, 0.4, 0.29, 0.06, 0.11);
+  r.follow(x, y, 0.0, 0.3);
+  EXPECT_EQ(r.count("pole"), 0);
+}
+
+}  // namespace
