@@ -1,8 +1,83 @@
-# joh: the controller
+# joh: the controller (paper sections 2 and 2.2)
 control_hz: 100
 lockstep_settle_timeout_s: 0.05   # lockstep: longest wait for the drives' answers in a tick
+network: networks/joh.yaml        # relative to config/
 motor_bus:                        # the CANopen master (robots/motor/master)
   wheel_radius: 0.05              # m, as the sim's robot
   wheel_base: 0.34                # m
   odometry_variance_per_metre: 1.0e-4
   max_wheel_velocity: 20.0        # rad/s
+camera:                           # Joh's camera (as the sim's, sim/world/camera/camera_model.hpp)
+  width: 320
+  height: 240
+  fx: 290.0
+  fy: 290.0
+  cx: 159.5
+  cy: 119.5
+  k1: -0.18
+  k2: 0.03
+  height_m: 0.80
+  tilt_rad: 0.4363
+  forward_m: 0.12
+free_space_grid: {cols: 16, rows: 12}   # the vision server's carpet grid over the image
+vacuum:
+  on_rad_s: 20.0                  # the tool motor: on above 1 rad/s
+  speed_m_s: 0.18                 # approaching litter
+  pass_m: 0.12                    # done when the litter is this far behind the nozzle
+  pid: {kp: 2.0, ki: 0.1, kd: 0.2, i_limit: 0.5, out_limit: 1.0}   # on the bearing (rad) -> turn rate
+vision:
+  stale_s: 3.0                    # no result this long: VisionOk false (results take ~1 s over 9600 bit/s)
+  free_space_keep_s: 3.0
+  max_obstacle_range_m: 3.5
+steer:
+  speed_m_s: 0.35
+  half_width_m: 0.26
+  stop_clearance_m: 0.45
+  slow_clearance_m: 1.2
+  turn_gain: 1.5
+  max_turn_rad_s: 1.0
+  sonar_stop_m: 0.40
+  turn_bias: 0.25
+litter:
+  merge_m: 0.35
+  min_strength: 0.25
+  max_range_m: 3.0
+  seen_hold_s: 2.5
+  blind_s: 12.0
+  blind_zone_m: 0.95
+bump:
+  hold_s: 2.2
+  reverse_s: 1.0
+  reverse_speed_m_s: 0.12
+  turn_rad_s: 1.0
+  blacklist_m: 0.45
+  blacklist_s: 120.0
+stuck:                            # wheels turning, nothing moving (high-centred on a cable)
+  window_s: 5.0
+  sonar_change_m: 0.05
+  hold_s: 3.0
+dodge:                            # people walk their paths and do not avoid Joh
+  range_m: 0.9                    # an echo this near...
+  closing_m_s: 0.3                # ...closing this fast (after Joh's own motion)
+  hold_s: 1.8
+flo:
+  seen_hold_s: 2.5
+  known_s: 30.0
+  look_s: 14.0                    # the slow circle looking for Flo during a dump
+  scan_rad_s: 0.5
+  dump_timeout_s: 45.0
+  place_wait_s: 3.0
+  place_window_s: 2.0
+  max_range_m: 2.4               # farther "sightings" of Flo are the marker finder's mistakes (it holds Flo to ~2.5 m)
+  follow_m: 1.8                   # FollowFlo keeps Flo this far ahead (the marker is tracked to ~2.5 m)
+  track_near_m: 1.0
+  track_resend_s: 3.0
+pile:
+  view_m: 1.4
+  facing_rad: 0.35
+  search_s: 10.0
+  expire_s: 180.0
+  done_m: 0.5
+radio:                            # acknowledge and retry (robots/base/reliable_radio.hpp)
+  retry_s: 0.5
+  max_tries: 20

@@ -14,10 +14,14 @@ link:                     # defaults for every robot's link
   drop: oldest            # when the queue is full: oldest or newest
 links:
   flo: {}
-  joh: {}
+  # Joh's link carries the vision server's results (a free-space grid is ~1 kB: over a
+  # second at 9600 bit/s, and every other result waits behind it): a faster modem.
+  joh: {bit_rate: 38400}
 poll_hz: 100
 # Channels that cross a link: the vision server's results go down Joh's link.
 routes:
   - {from: VISION_LITTER, robot: joh, dir: down, to: JOH/VISION_LITTER, latest: true}
   - {from: VISION_FLO, robot: joh, dir: down, to: JOH/VISION_FLO, latest: true}
   - {from: VISION_FREE_SPACE, robot: joh, dir: down, to: JOH/VISION_FREE_SPACE, latest: true}
+  # Joh's requests to the vision server (track Flo) go up its link.
+  - {from: JOH/VISION_TRACK, robot: joh, dir: up, to: VISION_TRACK}

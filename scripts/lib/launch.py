@@ -181,7 +181,10 @@ def main(argv):
         add("vision_server", "vision_server", [])
     add("unix_host", "unix_host", [])
     for r in a.robots:
-        add(r, r, ["--bus", can_url(a.can, r)])
+        # Each robot keeps what its ABBA network learns in the run's folder: every run starts from
+        # the designer's correlations (and repeats), and leaves what it learnt behind.
+        learnt = ["--set", f"abba.learnt_file={os.path.join(out, r + '.learnt.yaml')}"] if r in ("flo", "joh") else []
+        add(r, r, ["--bus", can_url(a.can, r)] + learnt)
     participants = [p.name for p in procs]
     sim_argv = [os.path.join(bindir, "sim"), "--name", "sim"] + common + [
         "--scenario", os.path.abspath(a.scenario), "--seed", str(a.seed), "--duration", str(a.duration),
@@ -339,6 +342,14 @@ def main(argv):
         report["map"] = "map.png"
     for r in a.robots:
         report["robots"].setdefault(r, {})
+    if report.get("litter") and report["litter"].get("initial"):
+        report["litter"]["vacuumed_fraction"] = report["litter"]["vacuumed"] / report["litter"]["initial"]
+    if "joh" in a.robots and os.path.exists(os.path.join(out, "run.lcmlog")):
+        try:   # Joh's section 2 figures against the sim's truth (scripts/lib/joh_report.py)
+            import joh_report
+            report["robots"]["joh"].update(joh_report.analyse(out, a.build_dir))
+        except Exception as e:  # noqa: BLE001  (a report without them, and why)
+            report["robots"]["joh"]["analysis_error"] = f"{type(e).__name__}: {e}"
     with open(os.path.join(out, "report.json"), "w") as f:
         json.dump(report, f, indent=2)
     bad = [n for n, p in report["processes"].items() if p["exit_status"] not in (0,) or p["deaths"]]
@@ -349,6 +360,10 @@ def main(argv):
         l = report["litter"]
         say(f"  litter: {l['initial']} initial, {l['on_floor']} on floor, {l['in_piles']} in piles, "
             f"{l['vacuumed']} vacuumed")
+    j = report["robots"].get("joh", {})
+    if "piles_announced" in j:
+        say(f"  joh: piles announced {j['piles_announced']}, seen made {j['piles_seen_made']}, vacuumed "
+            f"{j['piles_vacuumed']}; pile error median {j['pile_position_error_m']['median']}; bumps {j['bumps']}")
     say(f"report: {os.path.join(out, 'report.json')}")
     if bad:
         say(f"processes that did not end cleanly: {', '.join(bad)}")

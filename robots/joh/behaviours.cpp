@@ -1,0 +1,409 @@
+#include "robots/joh/behaviours.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+
+#include "robots/abba/core/network.hpp"
+
+namespace joh {
+
+namespace {
+
+using abba::CmContext;
+using abba::CmStatus;
+using abba::FdContext;
+
+double clamp01(double x) { return std::clamp(x, 0.0, 1.0); }
+
+// PID on the bearing error to the litter (derivative of the error, anti-windup by clamp).
+class BearingPid {
+ public:
+  explicit BearingPid(const PidGains& g) : g_(g) {}
+  void reset() { i_ = 0, last_ = 0, first_ = true; }
+  double update(double e, double dt) {
+    i_ = std::clamp(i_ + e * dt, -g_.i_limit, g_.i_limit);
+    const double d = first_ ? 0.0 : (e - last_) / dt;
+    first_ = false;
+    last_ = e;
+    return std::clamp(g_.kp * e + g_.ki * i_ + g_.kd * d, -g_.out_limit, g_.out_limit);
+  }
+
+ private:
+  PidGains g_;
+  double i_ = 0, last_ = 0;
+  bool first_ = true;
+};
+
+class FnFd final : public abba::FeatureDetector {
+ public:
+  using Fn = std::function<double()>;
+  explicit FnFd(Fn f) : f_(std::move(f)) {}
+  double update(const FdContext&) override { return clamp01(f_()); }
+
+ private:
+  Fn f_;
+};
+
+// Wander: drive where the floor is free (paper 2.2, Figure 4a), vacuum on, so that litter
+// on open floor is picked up on the way. The heading it prefers drifts slowly from side to
+// side so that successive runs cover new floor.
+class WanderCm final : public abba::CompetenceModule {
+ public:
+  WanderCm(Blackboard& bb, bool sonar_only) : bb_(bb), sonar_only_(sonar_only) {}
+  CmStatus iterate(CmContext&) override {
+    const auto& c = bb_.cfg;
+    bb_.cmd.tool = c.vacuum_rad_s;
+    const double desired = 0.6 * std::sin(bb_.s.t / 23.0) * std::sin(bb_.s.t / 7.1);
+    const auto obs = bb_.obstacles();
+    const Steer st = steer(obs, desired, sonar_only_ ? 0.6 * c.speed : c.speed, c);
+    bb_.cmd.v = st.v;
+    bb_.cmd.w = st.w;
+    if (st.blocked) {
+      // Keep turning the same way until open, so it does not dither between sides.
+      if (turn_dir_ == 0) turn_dir_ = st.w >= 0 ? 1 : -1;
+      bb_.cmd.w = turn_dir_ * c.max_turn;
+    } else {
+      turn_dir_ = 0;
+    }
+    return CmStatus::Running;
+  }
+
+ private:
+  Blackboard& bb_;
+  bool sonar_only_;
+  int turn_dir_ = 0;
+};
+
+// Vacuum: servo on the interest operator's litter (its image position to the floor, kept
+// in odometry once it leaves the view under the robot) with the PID on the bearing, vacuum
+// on, until it has driven over it.
+class VacuumCm final : public abba::CompetenceModule {
+ public:
+  explicit VacuumCm(Blackboard& bb) : bb_(bb), pid_(bb.cfg.pid) {}
+  void activate(CmContext&) override { pid_.reset(); }
+  CmStatus iterate(CmContext&) override {
+    const auto& c = bb_.cfg;
+    bb_.cmd.tool = c.vacuum_rad_s;
+    const LitterTarget* t = bb_.per.target();
+    if (!t) return CmStatus::Finished;
+    const Point b = to_local(bb_.per.pose(), t->p);
+    if (b.x < -c.vacuum_pass_m || (b.x < 0.0 && std::abs(b.y) > 0.3)) {
+      // Driven over it (or past it): done. Near an announced pile, that pile is done.
+      if (PileEstimate* p = bb_.per.pile(); p && distance(p->p, t->p) < c.pile_done_m + 0.5)
+        bb_.per.pile_finished(p->id, true);
+      bb_.per.target_done(t->id);
+      return CmStatus::Finished;
+    }
+    const double e = std::atan2(b.y, b.x);
+    bb_.cmd.w = pid_.update(e, bb_.s.t > 0 ? c.control_dt : 0.01);
+    const double slow = std::abs(e) > 0.6 ? 0.0 : std::cos(e);
+    bb_.cmd.v = c.vacuum_speed * slow;
+    // Something solid right in front (not the litter, which the sonar does not see): stop.
+    const auto sp = sonar_points(bb_.s.sonar);
+    if (clearance(sp, 0.0, c.half_width) < 0.25) bb_.cmd.v = 0;
+    return CmStatus::Running;
+  }
+
+ private:
+  Blackboard& bb_;
+  BearingPid pid_;
+};
+
+// Bump: the reflex when servoing picked an obstacle (the book): back off, turn away, and
+// do not take that spot for litter again for a while.
+class BumpReflexCm final : public abba::CompetenceModule {
+ public:
+  explicit BumpReflexCm(Blackboard& bb) : bb_(bb) {}
+  void activate(CmContext&) override {
+    start_ = bb_.s.t;
+    const double a = bb_.last_bump_angle;
+    const Point hit = compose(bb_.per.pose(), Point{0.25 * std::cos(a), 0.25 * std::sin(a)});
+    if (const LitterTarget* t = bb_.per.target(); t && distance(t->p, hit) < 0.8) bb_.per.blacklist_near(t->p);
+    bb_.per.blacklist_near(hit);
+    dir_ = a > 0 ? -1.0 : 1.0;  // turn away from the contact
+  }
+  CmStatus iterate(CmContext&) override {
+    const auto& c = bb_.cfg;
+    const double dt = bb_.s.t - start_;
+    bb_.cmd.tool = 0;
+    if (dt < c.bump_reverse_s) {
+      bb_.cmd.v = -c.bump_reverse_speed;
+      bb_.cmd.w = 0;
+    } else {
+      bb_.cmd.v = 0;
+      bb_.cmd.w = dir_ * c.bump_turn_rate;
+    }
+    return CmStatus::Running;
+  }
+
+ private:
+  Blackboard& bb_;
+  double start_ = 0, dir_ = 1;
+};
+
+// Unstick: high-centred (on a cable): back off straight, then turn, alternating sides.
+class UnstickCm final : public abba::CompetenceModule {
+ public:
+  explicit UnstickCm(Blackboard& bb) : bb_(bb) {}
+  void activate(CmContext&) override { start_ = bb_.s.t, dir_ = -dir_; }
+  CmStatus iterate(CmContext&) override {
+    bb_.cmd.tool = 0;
+    if (bb_.s.t - start_ < 0.5 * bb_.cfg.stuck_hold_s) {
+      bb_.cmd.v = -0.15;
+    } else {
+      bb_.cmd.v = 0;
+      bb_.cmd.w = dir_ * bb_.cfg.max_turn;
+    }
+    return CmStatus::Running;
+  }
+
+ private:
+  Blackboard& bb_;
+  double start_ = 0, dir_ = 1;
+};
+
+// Dodge: someone walks at Joh (people do not avoid it): move out of the way, away from
+// the side it comes from, as fast as the way ahead (or behind) allows.
+class DodgeCm final : public abba::CompetenceModule {
+ public:
+  explicit DodgeCm(Blackboard& bb) : bb_(bb) {}
+  CmStatus iterate(CmContext&) override {
+    const auto& c = bb_.cfg;
+    const double a = bb_.approach_angle;
+    const auto obs = bb_.obstacles();
+    const double away = wrap(a + M_PI);   // the heading away from it
+    if (std::abs(away) <= M_PI / 2) {
+      const Steer st = steer(obs, away, c.speed, c);
+      bb_.cmd.v = st.blocked ? 0.0 : std::max(st.v, 0.5 * c.speed * (clearance(obs, 0.0, c.half_width) > 0.5));
+      bb_.cmd.w = st.w;
+    } else {
+      // It comes from ahead: back off, turning so that it passes.
+      bb_.cmd.v = clearance(sonar_points(bb_.s.sonar), M_PI, c.half_width) > 0.35 ? -0.15 : 0.0;
+      bb_.cmd.w = a > 0 ? -c.max_turn : c.max_turn;
+    }
+    bb_.cmd.tool = c.vacuum_rad_s;
+    return CmStatus::Running;
+  }
+
+ private:
+  Blackboard& bb_;
+};
+
+// TrackFlo: visual servoing on Flo (paper 2.2): turn to keep Flo in the middle of the view
+// while it dumps, so that its pose is known when it reports the pile; back off if close.
+class TrackFloCm final : public abba::CompetenceModule {
+ public:
+  explicit TrackFloCm(Blackboard& bb) : bb_(bb) {}
+  CmStatus iterate(CmContext&) override {
+    const auto& c = bb_.cfg;
+    bb_.cmd.tool = 0;
+    const auto f = bb_.per.last_flo();
+    if (!f) return CmStatus::Running;
+    const Point b = to_local(bb_.per.pose(), {f->odom.x, f->odom.y});
+    const double e = std::atan2(b.y, b.x);
+    bb_.cmd.w = std::clamp(1.2 * e, -0.6, 0.6);
+    const double d = std::hypot(b.x, b.y);
+    bb_.cmd.v = d < c.track_near_m ? -0.08 : 0.0;
+    if (bb_.cmd.v < 0 && clearance(sonar_points(bb_.s.sonar), M_PI, c.half_width) < 0.3) bb_.cmd.v = 0;
+    return CmStatus::Running;
+  }
+
+ private:
+  Blackboard& bb_;
+};
+
+// FollowFlo: visual servoing on Flo while it sweeps (paper 2.2: "servos on Flo to keep it
+// visible"): keep it ahead at follow_m, so that Joh sees its dumps being made.
+class FollowFloCm final : public abba::CompetenceModule {
+ public:
+  explicit FollowFloCm(Blackboard& bb) : bb_(bb) {}
+  CmStatus iterate(CmContext&) override {
+    const auto& c = bb_.cfg;
+    bb_.cmd.tool = c.vacuum_rad_s;
+    const auto f = bb_.per.last_flo();
+    if (!f) return CmStatus::Finished;
+    const Point b = to_local(bb_.per.pose(), {f->odom.x, f->odom.y});
+    const double e = std::atan2(b.y, b.x), d = std::hypot(b.x, b.y);
+    auto obs = bb_.obstacles();
+    obs.erase(std::remove_if(obs.begin(), obs.end(), [&](const Point& o) { return distance(o, b) < 0.5; }), obs.end());
+    const Steer st = steer(obs, e, c.speed, c);
+    bb_.cmd.w = std::clamp(1.2 * e, -c.max_turn, c.max_turn);
+    const double want = std::clamp((d - c.follow_m) * 0.5, -0.08, c.speed);
+    bb_.cmd.v = want > 0 ? std::min(want, st.v) * std::clamp(std::cos(e), 0.0, 1.0) : want;
+    if (bb_.cmd.v < 0 && clearance(sonar_points(bb_.s.sonar), M_PI, c.half_width) < 0.3) bb_.cmd.v = 0;
+    return CmStatus::Running;
+  }
+
+ private:
+  Blackboard& bb_;
+};
+
+// LookForFlo: Flo announced a dump and Joh does not see it: turn to where Flo was last
+// seen (if recently) and wait there for the view, which arrives late over the radio; then
+// turn a full circle slowly; then give up for this dump.
+class LookForFloCm final : public abba::CompetenceModule {
+ public:
+  explicit LookForFloCm(Blackboard& bb) : bb_(bb) {}
+  void activate(CmContext&) override {
+    start_ = bb_.s.t;
+    const auto f = bb_.per.last_flo();
+    aim_ = f && bb_.s.t - f->t < bb_.cfg.flo_known_s;
+    aim_until_ = start_ + (aim_ ? 4.5 : 0.0);
+  }
+  CmStatus iterate(CmContext&) override {
+    const auto& c = bb_.cfg;
+    bb_.cmd.tool = 0;
+    const double now = bb_.s.t;
+    if (now < aim_until_) {
+      const auto f = bb_.per.last_flo();
+      const Point b = to_local(bb_.per.pose(), {f->odom.x, f->odom.y});
+      const double e = std::atan2(b.y, b.x);
+      bb_.cmd.w = std::abs(e) < 0.1 ? 0.0 : std::clamp(1.5 * e, -c.max_turn, c.max_turn);
+      return CmStatus::Running;
+    }
+    if (now - aim_until_ > c.flo_look_s) {
+      bb_.per.give_up_look();
+      return CmStatus::Finished;
+    }
+    bb_.cmd.w = c.flo_scan_rad_s;  // a slow full circle
+    return CmStatus::Running;
+  }
+
+ private:
+  Blackboard& bb_;
+  double start_ = 0, aim_until_ = 0;
+  bool aim_ = false;
+};
+
+// GoToPile: drive (avoiding obstacles) to a viewpoint short of the pile's estimate and face
+// it, so that the camera (which sees the floor from about 0.9 m) has it in view.
+class GoToPileCm final : public abba::CompetenceModule {
+ public:
+  explicit GoToPileCm(Blackboard& bb) : bb_(bb) {}
+  CmStatus iterate(CmContext&) override {
+    const auto& c = bb_.cfg;
+    bb_.cmd.tool = c.vacuum_rad_s;
+    PileEstimate* p = bb_.per.pile();
+    if (!p) return CmStatus::Finished;
+    const Point b = to_local(bb_.per.pose(), p->p);
+    const double e = std::atan2(b.y, b.x), d = std::hypot(b.x, b.y);
+    if (d > c.pile_view_m) {
+      auto obs = bb_.obstacles();
+      // The pile itself is no obstacle.
+      obs.erase(std::remove_if(obs.begin(), obs.end(), [&](const Point& o) { return distance(o, b) < 0.4; }), obs.end());
+      const Steer st = steer(obs, e, c.speed, c);
+      bb_.cmd.v = st.v * std::clamp((d - c.pile_view_m) / 0.5 + 0.3, 0.0, 1.0);
+      bb_.cmd.w = st.w;
+    } else {
+      bb_.cmd.v = 0;
+      bb_.cmd.w = std::clamp(1.5 * e, -c.max_turn, c.max_turn);
+    }
+    return CmStatus::Running;
+  }
+
+ private:
+  Blackboard& bb_;
+};
+
+// SearchPile: at the viewpoint, nothing seen yet: wait for the view (the results arrive
+// late over the radio), sweep the view across the estimate, then drive over the estimate
+// with the vacuum on; the estimate is then done.
+class SearchPileCm final : public abba::CompetenceModule {
+ public:
+  explicit SearchPileCm(Blackboard& bb) : bb_(bb) {}
+  void activate(CmContext&) override {
+    PileEstimate* p = bb_.per.pile();
+    if (!p || p->id != pile_) start_ = bb_.s.t, pile_ = p ? p->id : -1;
+  }
+  CmStatus iterate(CmContext&) override {
+    const auto& c = bb_.cfg;
+    bb_.cmd.tool = c.vacuum_rad_s;
+    PileEstimate* p = bb_.per.pile();
+    if (!p) return CmStatus::Finished;
+    const double dt = bb_.s.t - start_;
+    const Point b = to_local(bb_.per.pose(), p->p);
+    const double e = std::atan2(b.y, b.x);
+    if (dt < 3.0) {
+      bb_.cmd.w = std::clamp(1.5 * e, -0.5, 0.5);
+    } else if (dt < c.pile_search_s * 0.5) {
+      bb_.cmd.w = 0.35 * std::sin((dt - 3.0) * 1.2);  // sweep the view across it
+    } else {
+      // A blind pass over the estimate.
+      if (b.x < -c.vacuum_pass_m) {
+        bb_.per.pile_finished(p->id, false);
+        return CmStatus::Finished;
+      }
+      bb_.cmd.w = std::clamp(1.5 * e, -c.max_turn, c.max_turn);
+      bb_.cmd.v = std::abs(e) < 0.5 ? c.vacuum_speed : 0.0;
+      if (clearance(sonar_points(bb_.s.sonar), 0.0, c.half_width) < 0.3) {
+        bb_.per.pile_finished(p->id, false);
+        return CmStatus::Finished;
+      }
+      if (bb_.s.t - start_ > c.pile_search_s * 3) {
+        bb_.per.pile_finished(p->id, false);
+        return CmStatus::Finished;
+      }
+    }
+    return CmStatus::Running;
+  }
+
+ private:
+  Blackboard& bb_;
+  double start_ = 0;
+  int pile_ = -1;
+};
+
+}  // namespace
+
+void register_joh_types(abba::Registry& r, Blackboard& bb) {
+  Blackboard* b = &bb;
+  auto fd = [&r](const std::string& type, std::function<double()> f) {
+    r.register_fd(type, [f](const abba::FdSpec&, const abba::BuildContext&) { return std::make_unique<FnFd>(f); });
+  };
+  fd("joh_vision_ok", [b] { return b->per.vision_ok() ? 1.0 : 0.0; });
+  // FreeAhead: the free run straight ahead on the free-space grid (no vision: not known).
+  fd("joh_free_ahead", [b] {
+    if (!b->per.vision_ok()) return 0.0;
+    const auto& c = b->cfg;
+    const double run = clearance(b->per.obstacles_body(), 0.0, c.half_width);
+    return (run - c.stop_clearance) / (c.slow_clearance - c.stop_clearance);
+  });
+  fd("joh_litter_in_view", [b] { return b->per.litter_confidence(); });
+  fd("joh_bump", [b] {
+    const double age = b->s.t - b->last_bump_t;
+    return age < b->cfg.bump_hold_s ? 1.0 - 0.3 * age / b->cfg.bump_hold_s : 0.0;
+  });
+  // Stuck: wheels turning and nothing around changing (robots/joh/brain.cpp), held while
+  // the escape runs.
+  fd("joh_stuck", [b] { return b->s.t - b->last_stuck_t < b->cfg.stuck_hold_s ? 1.0 : 0.0; });
+  // Approach: something coming at Joh (a person walking its path), held while Dodge runs.
+  fd("joh_approach", [b] { return b->s.t - b->last_approach_t < b->cfg.dodge_hold_s ? 1.0 : 0.0; });
+  fd("joh_flo_in_view", [b] { return b->per.flo_confidence(); });
+  fd("joh_dump_announced", [b] { return b->per.dump_announced() ? 1.0 : 0.0; });
+  fd("joh_flo_dumping", [b] { return b->per.flo_dumping() ? 1.0 : 0.0; });
+  fd("joh_pile_known", [b] { return b->per.pile() ? 1.0 : 0.0; });
+  fd("joh_at_pile", [b] {
+    const PileEstimate* p = b->per.pile();
+    if (!p) return 0.0;
+    const Point q = to_local(b->per.pose(), p->p);
+    const double d = std::hypot(q.x, q.y), e = std::abs(std::atan2(q.y, q.x));
+    return d <= b->cfg.pile_view_m + 0.1 && (e < b->cfg.pile_facing_rad || d < 0.45) ? 1.0 : 0.0;
+  });
+  auto cm = [&r](const std::string& type, std::function<std::unique_ptr<abba::CompetenceModule>()> make) {
+    r.register_cm(type, [make](const abba::CmSpec&, const abba::BuildContext&) { return make(); });
+  };
+  cm("joh_wander", [b] { return std::make_unique<WanderCm>(*b, false); });
+  cm("joh_sonar_wander", [b] { return std::make_unique<WanderCm>(*b, true); });
+  cm("joh_vacuum", [b] { return std::make_unique<VacuumCm>(*b); });
+  cm("joh_bump_reflex", [b] { return std::make_unique<BumpReflexCm>(*b); });
+  cm("joh_unstick", [b] { return std::make_unique<UnstickCm>(*b); });
+  cm("joh_dodge", [b] { return std::make_unique<DodgeCm>(*b); });
+  cm("joh_track_flo", [b] { return std::make_unique<TrackFloCm>(*b); });
+  cm("joh_follow_flo", [b] { return std::make_unique<FollowFloCm>(*b); });
+  cm("joh_look_for_flo", [b] { return std::make_unique<LookForFloCm>(*b); });
+  cm("joh_goto_pile", [b] { return std::make_unique<GoToPileCm>(*b); });
+  cm("joh_search_pile", [b] { return std::make_unique<SearchPileCm>(*b); });
+}
+
+}  // namespace joh

@@ -1,0 +1,63 @@
+#pragma once
+// The state Joh's FDs and CMs share within one control tick: the sensors, what vision and
+// radio told it (Perception), and the command being built. The Brain owns it; node types
+// hold a reference.
+#include <cstdint>
+#include <vector>
+
+#include "robots/joh/config.hpp"
+#include "robots/joh/perception.hpp"
+#include "robots/joh/steer.hpp"
+
+namespace joh {
+
+struct Sensors {
+  double t = 0;            // s (the unit's clock)
+  int64_t utime = 0;
+  Pose odo;                // odometry from the encoders
+  bool motors_ready = true;
+  bool bump = false;       // the bumper touches something
+  double bump_angle = 0;   // robot frame
+  SonarScan sonar;
+};
+
+struct Command {
+  double v = 0, w = 0;     // m/s, rad/s
+  double tool = 0;         // vacuum motor, rad/s (on above 1)
+};
+
+struct Blackboard {
+  explicit Blackboard(const JohConfig& c) : cfg(c), per(c) {}
+  JohConfig cfg;
+  Sensors s;
+  Perception per;
+  Command cmd;
+  double last_bump_t = -1e9, last_bump_angle = 0;
+  int64_t bumps = 0;       // presses (rising edges)
+  bool was_pressed = false;
+  // Stuck (wheels turning, nothing moving: high-centred on a cable): the odometry says Joh
+  // drove or turned, the sonar ranges say nothing around it changed.
+  struct Sample {
+    double t = 0, path = 0, turned = 0;
+    std::vector<double> sonar;
+  };
+  std::vector<Sample> samples;
+  double path = 0, turned = 0;
+  double last_stuck_t = -1e9;
+  // Something (a person) coming at Joh: from consecutive sonar scans, less Joh's own motion.
+  SonarScan last_scan;
+  double last_approach_t = -1e9, approach_angle = 0;
+  int64_t dodges = 0;
+  double v = 0;            // body speed from odometry, m/s
+  int64_t stuck_events = 0;
+
+  // Everything steering avoids now: free-space obstacles (if vision is up) and sonar.
+  std::vector<Point> obstacles() const {
+    std::vector<Point> o = per.vision_ok() ? per.obstacles_body() : std::vector<Point>{};
+    const auto sp = sonar_points(s.sonar);
+    o.insert(o.end(), sp.begin(), sp.end());
+    return o;
+  }
+};
+
+}  // namespace joh

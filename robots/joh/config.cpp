@@ -1,0 +1,81 @@
+#include "robots/joh/config.hpp"
+
+namespace joh {
+
+namespace {
+void positive(pal::Params& p, const std::string& key, double v) {
+  if (!(v > 0)) throw pal::Error("{}: key '{}': must be > 0, got {}", p.where(key), key, v);
+}
+}  // namespace
+
+JohConfig JohConfig::load(pal::Params& p) {
+  JohConfig c;
+  c.network = p.get<std::string>("network", "networks/joh.yaml");
+  c.control_dt = 1.0 / p.get<double>("control_hz", 100.0);
+  c.camera = cleaning::vision::CameraModel::from_params(p, "camera");
+  c.grid_cols = p.get<int>("free_space_grid.cols", c.grid_cols);
+  c.grid_rows = p.get<int>("free_space_grid.rows", c.grid_rows);
+  if (c.grid_cols < 1 || c.grid_rows < 1)
+    throw pal::Error("{}: key 'free_space_grid': cols and rows must be >= 1", p.where("free_space_grid"));
+  c.vacuum_rad_s = p.get<double>("vacuum.on_rad_s", c.vacuum_rad_s);
+  c.vision_stale_s = p.get<double>("vision.stale_s", c.vision_stale_s);
+  c.free_space_keep_s = p.get<double>("vision.free_space_keep_s", c.free_space_keep_s);
+  c.max_obstacle_range_m = p.get<double>("vision.max_obstacle_range_m", c.max_obstacle_range_m);
+  c.speed = p.get<double>("steer.speed_m_s", c.speed);
+  c.half_width = p.get<double>("steer.half_width_m", c.half_width);
+  c.stop_clearance = p.get<double>("steer.stop_clearance_m", c.stop_clearance);
+  c.slow_clearance = p.get<double>("steer.slow_clearance_m", c.slow_clearance);
+  c.turn_gain = p.get<double>("steer.turn_gain", c.turn_gain);
+  c.max_turn = p.get<double>("steer.max_turn_rad_s", c.max_turn);
+  c.sonar_stop = p.get<double>("steer.sonar_stop_m", c.sonar_stop);
+  c.wander_turn_bias = p.get<double>("steer.turn_bias", c.wander_turn_bias);
+  c.pid.kp = p.get<double>("vacuum.pid.kp", c.pid.kp);
+  c.pid.ki = p.get<double>("vacuum.pid.ki", c.pid.ki);
+  c.pid.kd = p.get<double>("vacuum.pid.kd", c.pid.kd);
+  c.pid.i_limit = p.get<double>("vacuum.pid.i_limit", c.pid.i_limit);
+  c.pid.out_limit = p.get<double>("vacuum.pid.out_limit", c.pid.out_limit);
+  c.vacuum_speed = p.get<double>("vacuum.speed_m_s", c.vacuum_speed);
+  c.vacuum_pass_m = p.get<double>("vacuum.pass_m", c.vacuum_pass_m);
+  c.litter_merge_m = p.get<double>("litter.merge_m", c.litter_merge_m);
+  c.litter_min_strength = p.get<double>("litter.min_strength", c.litter_min_strength);
+  c.litter_max_range_m = p.get<double>("litter.max_range_m", c.litter_max_range_m);
+  c.litter_seen_hold_s = p.get<double>("litter.seen_hold_s", c.litter_seen_hold_s);
+  c.litter_blind_s = p.get<double>("litter.blind_s", c.litter_blind_s);
+  c.blind_zone_m = p.get<double>("litter.blind_zone_m", c.blind_zone_m);
+  c.bump_hold_s = p.get<double>("bump.hold_s", c.bump_hold_s);
+  c.bump_reverse_s = p.get<double>("bump.reverse_s", c.bump_reverse_s);
+  c.bump_reverse_speed = p.get<double>("bump.reverse_speed_m_s", c.bump_reverse_speed);
+  c.bump_turn_rate = p.get<double>("bump.turn_rad_s", c.bump_turn_rate);
+  c.blacklist_m = p.get<double>("bump.blacklist_m", c.blacklist_m);
+  c.blacklist_s = p.get<double>("bump.blacklist_s", c.blacklist_s);
+  c.stuck_window_s = p.get<double>("stuck.window_s", c.stuck_window_s);
+  c.stuck_sonar_m = p.get<double>("stuck.sonar_change_m", c.stuck_sonar_m);
+  c.stuck_hold_s = p.get<double>("stuck.hold_s", c.stuck_hold_s);
+  c.approach_range_m = p.get<double>("dodge.range_m", c.approach_range_m);
+  c.approach_speed = p.get<double>("dodge.closing_m_s", c.approach_speed);
+  c.dodge_hold_s = p.get<double>("dodge.hold_s", c.dodge_hold_s);
+  c.flo_seen_hold_s = p.get<double>("flo.seen_hold_s", c.flo_seen_hold_s);
+  c.flo_known_s = p.get<double>("flo.known_s", c.flo_known_s);
+  c.flo_look_s = p.get<double>("flo.look_s", c.flo_look_s);
+  c.flo_scan_rad_s = p.get<double>("flo.scan_rad_s", c.flo_scan_rad_s);
+  c.dump_timeout_s = p.get<double>("flo.dump_timeout_s", c.dump_timeout_s);
+  c.place_wait_s = p.get<double>("flo.place_wait_s", c.place_wait_s);
+  c.place_window_s = p.get<double>("flo.place_window_s", c.place_window_s);
+  c.flo_max_range_m = p.get<double>("flo.max_range_m", c.flo_max_range_m);
+  c.follow_m = p.get<double>("flo.follow_m", c.follow_m);
+  c.track_near_m = p.get<double>("flo.track_near_m", c.track_near_m);
+  c.track_resend_s = p.get<double>("flo.track_resend_s", c.track_resend_s);
+  c.pile_view_m = p.get<double>("pile.view_m", c.pile_view_m);
+  c.pile_facing_rad = p.get<double>("pile.facing_rad", c.pile_facing_rad);
+  c.pile_search_s = p.get<double>("pile.search_s", c.pile_search_s);
+  c.pile_expire_s = p.get<double>("pile.expire_s", c.pile_expire_s);
+  c.pile_done_m = p.get<double>("pile.done_m", c.pile_done_m);
+  c.radio.retry_s = p.get<double>("radio.retry_s", c.radio.retry_s);
+  c.radio.max_tries = p.get<int>("radio.max_tries", c.radio.max_tries);
+  for (const char* k : {"steer.speed_m_s", "steer.half_width_m", "vacuum.speed_m_s", "litter.merge_m", "radio.retry_s",
+                        "vision.stale_s", "bump.hold_s"})
+    if (p.has(k)) positive(p, k, p.get<double>(k, 1.0));
+  return c;
+}
+
+}  // namespace joh

@@ -1,0 +1,78 @@
+#pragma once
+// Joh's controller parameters (config/joh.yaml). Every key is read here, so that a typo in
+// the file is an error naming the file and line (pal::Params::finish).
+#include <string>
+
+#include "pal/core/params.hpp"
+#include "robots/base/reliable_radio.hpp"
+#include "vision_server/sensing/camera_model.hpp"
+
+namespace joh {
+
+struct PidGains {
+  double kp = 2.0, ki = 0.0, kd = 0.3, i_limit = 0.5, out_limit = 1.2;
+};
+
+struct JohConfig {
+  std::string network;              // ABBA network file (relative: to the config folder)
+  double control_dt = 0.01;
+  cleaning::vision::CameraModel camera;  // Joh's own camera (the image-to-floor transform)
+  int grid_cols = 16, grid_rows = 12;    // the vision server's free-space grid over the image
+  double vacuum_rad_s = 20.0;       // tool speed: the vacuum is on above 1 rad/s
+  // Vision freshness (arrival time at Joh): older results stop counting.
+  double vision_stale_s = 3.0;      // no vision message this long: VisionOk false
+  double free_space_keep_s = 2.5;   // obstacle points of the free-space grid kept this long
+  double max_obstacle_range_m = 3.5;
+  // Steering (obstacle avoidance on free space and sonar).
+  double speed = 0.25;              // m/s cruising
+  double half_width = 0.26;         // m: corridor the body needs
+  double stop_clearance = 0.45;     // m: less ahead than this turns on the spot
+  double slow_clearance = 1.2;      // m: full speed beyond this
+  double turn_gain = 1.5;           // rad/s per rad of heading error
+  double max_turn = 1.0;            // rad/s
+  double sonar_stop = 0.40;         // m: a sonar this close in the corridor blocks it
+  double wander_turn_bias = 0.25;   // score per rad of turning away from straight ahead
+  // Vacuum servo (interest operator target, PID on bearing).
+  PidGains pid;
+  double vacuum_speed = 0.18;       // m/s approaching litter
+  double vacuum_pass_m = 0.12;      // done when the target is this far behind the nozzle
+  double litter_merge_m = 0.35;     // detections this close are the same pile
+  double litter_min_strength = 0.25;
+  double litter_max_range_m = 3.0;
+  double litter_seen_hold_s = 2.5;  // LitterInView held this long after a sighting (radio latency)
+  double litter_blind_s = 12.0;     // a target in the blind zone ahead is kept this long
+  double blind_zone_m = 0.95;       // the camera sees the floor from about this far ahead
+  // Bump reflex.
+  double bump_hold_s = 2.2;         // Bump stays true this long after a press
+  double bump_reverse_s = 1.0, bump_reverse_speed = 0.12, bump_turn_rate = 1.0;
+  double blacklist_m = 0.45, blacklist_s = 120.0;  // a bumped target: ignored there this long
+  double stuck_window_s = 5.0;      // odometry moved but no sonar range changed in this long: stuck
+  double stuck_sonar_m = 0.05;
+  double stuck_hold_s = 3.0;        // the escape (back off, turn) lasts this long
+  double approach_range_m = 0.9;    // an echo this near, closing faster than approach_speed
+  double approach_speed = 0.3;      // m/s (after Joh's own motion): someone walking at Joh
+  double dodge_hold_s = 1.8;        // Dodge moves away this long
+  // Flo.
+  double flo_seen_hold_s = 2.5;     // FloInView held this long after a visible pose (frame time)
+  double flo_known_s = 30.0;        // a pose of Flo this recent is where Joh looks for it
+  double flo_look_s = 14.0;         // the slow circle looking for Flo lasts this long
+  double flo_scan_rad_s = 0.5;      // turn rate of that circle
+  double dump_timeout_s = 45.0;     // dump_start with no pile report: forgotten
+  double place_wait_s = 3.0;        // wait this long for Flo's poses around the report's time
+  double place_window_s = 2.0;      // poses of Flo within this before the report are averaged
+  double flo_max_range_m = 2.7;     // sightings of Flo farther than this are the finder's mistakes
+  double follow_m = 1.8;            // FollowFlo keeps Flo this far ahead
+  double track_near_m = 1.0;        // closer to Flo than this: back away while tracking
+  // Piles.
+  double pile_view_m = 1.4;         // GoToPile stops this far short, facing the pile
+  double pile_facing_rad = 0.35;
+  double pile_search_s = 10.0;      // at the pile: look, then sweep; then a blind pass
+  double pile_expire_s = 180.0;
+  double pile_done_m = 0.5;         // a vacuumed target this close to a pile estimate finishes it
+  double track_resend_s = 3.0;      // no VISION_FLO this long while vision is up: ask again
+  robots::RetryConfig radio;
+
+  static JohConfig load(pal::Params& p);
+};
+
+}  // namespace joh

@@ -1,0 +1,119 @@
+#pragma once
+// What Joh knows from vision and radio, kept in its odometry frame: obstacle points of the
+// free-space grid, litter targets from the interest operator, Flo's poses, the dumps and
+// piles Flo announced. Vision results arrive over the radio a second or more after their
+// frame, so each is placed with the odometry pose Joh had at the frame's time. Pure logic:
+// the Brain feeds it and its FDs and CMs read it.
+#include <cstdint>
+#include <deque>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "cleaning/flo_pose_t.hpp"
+#include "cleaning/free_space_t.hpp"
+#include "cleaning/litter_seen_t.hpp"
+#include "robots/joh/config.hpp"
+#include "robots/joh/geometry.hpp"
+
+namespace joh {
+
+struct LitterTarget {
+  int id = 0;
+  Point p;                 // odometry frame
+  double first_seen = 0, last_seen = 0;  // frame times, s
+  double strength = 0;
+  int hits = 0;
+};
+
+struct FloSighting {
+  double t = 0;            // frame time, s
+  Pose odom;               // Flo in Joh's odometry frame
+  Pose rel;                // as the vision server gave it (Joh's frame at the frame time)
+};
+
+struct PileEstimate {
+  int id = 0;
+  Point p;                 // odometry frame
+  double announced_t = 0;  // the report's time (Flo's clock = the sim's), s
+  double placed_t = 0;     // when Joh placed it, s
+  bool done = false;
+};
+
+struct PendingReport {
+  double t = 0;            // Flo's send time, s
+  double arrived = 0;      // Joh's time, s
+  Point pile_in_flo;
+};
+
+class Perception {
+ public:
+  explicit Perception(const JohConfig& cfg);
+
+  // Odometry each control tick (utime us, t s).
+  void on_odometry(int64_t utime, const Pose& p);
+  // Vision results (arrival at now_s).
+  void on_free_space(const cleaning::free_space_t& m, double now_s);
+  void on_litter(const cleaning::litter_seen_t& m, double now_s);
+  void on_flo(const cleaning::flo_pose_t& m, double now_s);
+  // Radio from Flo (fresh messages only). Returns a description for the log.
+  std::string on_radio(const std::string& kind, const std::vector<unsigned char>& payload, int64_t utime, double now_s);
+  // Once per control tick: placing reports, expiring what is old.
+  void update(double now_s);
+
+  const Pose& pose() const { return pose_; }
+  double now() const { return now_; }
+  bool vision_ok() const { return now_ - last_vision_ < cfg_.vision_stale_s; }
+  double last_vision() const { return last_vision_; }
+  double last_flo_msg() const { return last_flo_msg_; }
+
+  // Obstacle points from free space, in the current body frame, fresh ones only.
+  std::vector<Point> obstacles_body() const;
+  // The litter target to servo on (near a pending pile if there is one), or nullopt.
+  const LitterTarget* target() const;
+  double litter_confidence() const;
+  void target_done(int id);           // driven over it
+  void blacklist_near(const Point& odom_p);   // a bump while servoing: not litter
+  bool blacklisted(const Point& odom_p) const;
+  bool in_blind_zone(const Point& odom_p) const;
+
+  // Flo.
+  double flo_confidence() const;       // FloInView
+  std::optional<FloSighting> last_flo() const;
+  bool dump_announced() const { return dump_active_; }
+  bool flo_dumping() const;            // FloDumping: a dump Joh may watch
+  void give_up_look() { look_given_up_ = true; }
+  double dump_started() const { return dump_t_; }
+
+  // Piles.
+  PileEstimate* pile();                // the oldest pending estimate
+  const std::vector<PileEstimate>& piles() const { return piles_; }
+  void pile_finished(int id, bool vacuumed);
+
+  // Counters (health, report).
+  int64_t dumps_announced = 0, piles_announced = 0, piles_placed = 0, piles_unplaced = 0, piles_claimed = 0,
+          piles_abandoned = 0, litter_msgs = 0, free_space_msgs = 0, flo_msgs = 0, flo_visible_msgs = 0, flo_rejected_msgs = 0,
+          stale_results = 0;
+  // New pile estimates since the last call (for publication).
+  std::vector<PileEstimate> take_new_piles();
+
+ private:
+  void place(const PendingReport& r);
+
+  JohConfig cfg_;
+  OdometryHistory history_;
+  Pose pose_;
+  double now_ = 0;
+  double last_vision_ = -1e9, last_flo_msg_ = -1e9;
+  std::vector<std::pair<double, Point>> obstacles_;   // (frame time, odometry point)
+  std::vector<LitterTarget> targets_;
+  std::vector<std::pair<Point, double>> blacklist_;   // point, until
+  int next_target_ = 1, next_pile_ = 1;
+  std::deque<FloSighting> flo_;
+  bool dump_active_ = false, look_given_up_ = false;
+  double dump_t_ = -1e9;
+  std::vector<PendingReport> reports_;
+  std::vector<PileEstimate> piles_, new_piles_;
+};
+
+}  // namespace joh

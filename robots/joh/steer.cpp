@@ -1,0 +1,59 @@
+#include "robots/joh/steer.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace joh {
+
+std::vector<Point> sonar_points(const SonarScan& s) {
+  std::vector<Point> out;
+  if (!s.valid) return out;
+  for (std::size_t i = 0; i < s.angle.size() && i < s.range.size(); ++i) {
+    if (s.range[i] >= s.max_range - 1e-3) continue;
+    const double r = s.ring_radius + s.range[i];
+    for (double off : {-0.17, 0.0, 0.17}) out.push_back({r * std::cos(s.angle[i] + off), r * std::sin(s.angle[i] + off)});
+  }
+  return out;
+}
+
+double clearance(const std::vector<Point>& obstacles, double phi, double half_width, double horizon) {
+  const double c = std::cos(phi), s = std::sin(phi);
+  double best = horizon;
+  for (const auto& p : obstacles) {
+    const double along = c * p.x + s * p.y, lateral = -s * p.x + c * p.y;
+    if (along <= -0.1 || std::abs(lateral) >= half_width) continue;
+    best = std::min(best, std::max(0.0, along));
+  }
+  return best;
+}
+
+Steer steer(const std::vector<Point>& obstacles, double desired, double speed, const JohConfig& c) {
+  Steer out;
+  out.ahead = clearance(obstacles, 0.0, c.half_width);
+  double best_score = -1e9, best_phi = 0, best_clear = 0;
+  for (int k = -15; k <= 15; ++k) {
+    const double phi = 0.1 * k;
+    const double cl = clearance(obstacles, phi, c.half_width);
+    if (cl < c.stop_clearance + 0.1) continue;
+    const double score = std::min(cl, 2.5) - c.wander_turn_bias * std::abs(wrap(phi - desired)) - 0.05 * std::abs(phi);
+    if (score > best_score) best_score = score, best_phi = phi, best_clear = cl;
+  }
+  if (best_score < -1e8) {
+    // Nothing open ahead or to the sides: turn on the spot, towards the freer side.
+    const double l = clearance(obstacles, 1.2, c.half_width), r = clearance(obstacles, -1.2, c.half_width);
+    out.blocked = true;
+    out.w = (l >= r ? 1.0 : -1.0) * c.max_turn;
+    out.heading = l >= r ? 1.57 : -1.57;
+    return out;
+  }
+  out.heading = best_phi;
+  (void)best_clear;
+  out.w = std::clamp(c.turn_gain * best_phi, -c.max_turn, c.max_turn);
+  // Speed from the run straight ahead (where the body goes first) and the turn asked.
+  const double f = std::clamp((out.ahead - c.stop_clearance) / (c.slow_clearance - c.stop_clearance), 0.0, 1.0);
+  out.v = speed * f * std::clamp(std::cos(best_phi), 0.0, 1.0);
+  if (out.ahead < c.stop_clearance) out.v = 0, out.blocked = true;
+  return out;
+}
+
+}  // namespace joh

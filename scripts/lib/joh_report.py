@@ -1,0 +1,164 @@
+"""report.json's robots.joh figures, measured against the sim's truth from run.lcmlog and
+sim_metrics.json (paper section 2: Flo announces piles, Joh places and vacuums them).
+
+- piles_announced: distinct "pile" messages Flo sent (RADIO_TX_FLO; retries counted once).
+- piles_seen_made: piles Joh placed in its odometry frame because it saw Flo when the
+  report came (JOH_PILE_ESTIMATE).
+- pile_position_error_m: each estimate (Joh's body frame at its utime) put into the world
+  with Joh's true pose then, against the nearest true pile Flo left before the report.
+- piles_vacuumed: Flo's true piles of which at least 80% of the particles were vacuumed;
+  seen_piles_vacuumed_in_180s: of the piles Joh saw made, those vacuumed within 180 s of
+  the report.
+- flo_pose_error_m: the vision server's Flo position relative to Joh (VISION_FLO, visible,
+  within Joh's flo.max_range_m: the sightings Joh uses; flo_pose_error_all_m: all of them)
+  against the truth at the frame's time (interpolated), median and 95th percentile; and
+  flo_heading_error_deg, the server's heading of Flo against the truth.
+- bumps: presses of Joh's bumper (BUMP_JOH rising edges more than 1 s after the last press).
+"""
+import bisect
+import json
+import math
+import os
+import sys
+
+
+def _pct(xs, q):
+    if not xs:
+        return None
+    s = sorted(xs)
+    k = (len(s) - 1) * q
+    lo, hi = math.floor(k), math.ceil(k)
+    return s[lo] + (s[hi] - s[lo]) * (k - lo)
+
+
+def _interp(track, t):
+    """track: sorted [(utime, (x, y, th))]; pose at t, or None outside."""
+    ts = [a for a, _ in track]
+    i = bisect.bisect_left(ts, t)
+    if i == 0 or i >= len(ts):
+        if i < len(ts) and ts[i] == t:
+            return track[i][1]
+        return None
+    (t0, p0), (t1, p1) = track[i - 1], track[i]
+    f = (t - t0) / (t1 - t0) if t1 > t0 else 0.0
+    dth = math.remainder(p1[2] - p0[2], 2 * math.pi)
+    return (p0[0] + f * (p1[0] - p0[0]), p0[1] + f * (p1[1] - p0[1]), p0[2] + f * dth)
+
+
+def _local(a, x, y):
+    c, s = math.cos(a[2]), math.sin(a[2])
+    dx, dy = x - a[0], y - a[1]
+    return c * dx + s * dy, -s * dx + c * dy
+
+
+def _world(a, x, y):
+    c, s = math.cos(a[2]), math.sin(a[2])
+    return a[0] + c * x - s * y, a[1] + s * x + c * y
+
+
+def _joh_flo_range(config_dir):
+    try:
+        import yaml
+        with open(os.path.join(config_dir, "joh.yaml")) as f:
+            return float(yaml.safe_load(f)["flo"]["max_range_m"])
+    except Exception:  # noqa: BLE001
+        return float("inf")
+
+
+def analyse(out, build_dir):
+    sys.path.insert(0, os.path.join(build_dir, "lcmtypes/python"))
+    import lcm
+    from cleaning import (bump_t, flo_pose_t, odometry_t, radio_t, sim_litter_t,  # noqa: E402
+                          sim_truth_t)
+    truth = {"flo": [], "joh": []}
+    flo_obs, estimates, litter = [], [], []
+    announced, pressed, bumps, last_press = set(), False, 0, -1e18
+    log = lcm.EventLog(os.path.join(out, "run.lcmlog"), "r")
+    for ev in log:
+        ch = ev.channel
+        if ch == "SIM_TRUTH":
+            m = sim_truth_t.decode(ev.data)
+            for r in m.robots:
+                if r.name in truth:
+                    truth[r.name].append((m.utime, (r.pose.x, r.pose.y, r.pose.theta)))
+        elif ch == "VISION_FLO":
+            m = flo_pose_t.decode(ev.data)
+            if m.visible:
+                flo_obs.append((m.utime, m.x, m.y, m.heading))
+        elif ch == "JOH_PILE_ESTIMATE":
+            m = odometry_t.decode(ev.data)
+            estimates.append((m.utime, m.pose.x, m.pose.y, m.v))
+        elif ch == "RADIO_TX_FLO":
+            m = radio_t.decode(ev.data)
+            if m.kind == "pile":
+                announced.add((m.seq, m.utime))
+        elif ch == "BUMP_JOH":
+            m = bump_t.decode(ev.data)
+            if m.pressed and not pressed and m.utime - last_press > 1e6:
+                bumps += 1
+            if m.pressed:
+                last_press = m.utime
+            pressed = m.pressed
+        elif ch == "SIM_LITTER":
+            m = sim_litter_t.decode(ev.data)
+            litter.append((m.utime, m.x, m.y, m.state))
+    log.close()
+    for v in truth.values():
+        v.sort()
+    res = {"piles_announced": len(announced), "piles_seen_made": len(estimates), "bumps": bumps}
+
+    root = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+    max_range = _joh_flo_range(os.environ.get("CLEANING_CONFIG_DIR", os.path.join(root, "config")))
+    errs, all_errs, herrs = [], [], []
+    for t, x, y, h in flo_obs:
+        j, f = _interp(truth["joh"], t), _interp(truth["flo"], t)
+        if j and f:
+            tx, ty = _local(j, f[0], f[1])
+            e = math.hypot(x - tx, y - ty)
+            all_errs.append(e)
+            if math.hypot(x, y) <= max_range:   # the sightings Joh uses (flo.max_range_m)
+                errs.append(e)
+                herrs.append(abs(math.degrees(math.remainder(h - (f[2] - j[2]), 2 * math.pi))))
+    res["flo_pose_error_m"] = {"median": _pct(errs, 0.5), "p95": _pct(errs, 0.95), "samples": len(errs)}
+    # Every visible pose the server sent, the finder's mistakes beyond Joh's range included.
+    res["flo_pose_error_all_m"] = {"median": _pct(all_errs, 0.5), "p95": _pct(all_errs, 0.95), "samples": len(all_errs)}
+    # The vision server's heading of Flo as it comes (Joh resolves its 90-degree turns).
+    res["flo_heading_error_deg"] = {"median": _pct(herrs, 0.5), "p95": _pct(herrs, 0.95)}
+
+    piles = []
+    sm = os.path.join(out, "sim_metrics.json")
+    if os.path.exists(sm):
+        with open(sm) as f:
+            piles = [p for p in json.load(f).get("piles", []) if p.get("by") == "flo"]
+    # Each true pile's particles (in the pile in the first litter sample after it was left)
+    # and when 80% of them had been vacuumed.
+    for p in piles:
+        p["members"], p["vacuumed_t"] = None, None
+        for ut, xs, ys, st in litter:
+            if ut * 1e-6 < p["t"]:
+                continue
+            if p["members"] is None:
+                p["members"] = [i for i in range(len(xs)) if st[i] == 2 and math.hypot(xs[i] - p["x"], ys[i] - p["y"]) < 0.3]
+                if not p["members"]:
+                    break
+            gone = sum(1 for i in p["members"] if st[i] == 3)
+            if gone >= 0.8 * len(p["members"]):
+                p["vacuumed_t"] = ut * 1e-6
+                break
+    res["piles_vacuumed"] = sum(1 for p in piles if p["vacuumed_t"] is not None)
+
+    perrs, seen_in_time = [], 0
+    for ut, bx, by, t_report in estimates:
+        j = _interp(truth["joh"], ut)
+        cands = [p for p in piles if t_report - 60.0 <= p["t"] <= t_report + 0.5]
+        if not j or not cands:
+            continue
+        wx, wy = _world(j, bx, by)
+        best = min(cands, key=lambda p: math.hypot(p["x"] - wx, p["y"] - wy))
+        perrs.append(math.hypot(best["x"] - wx, best["y"] - wy))
+        if best["vacuumed_t"] is not None and best["vacuumed_t"] - t_report <= 180.0:
+            seen_in_time += 1
+    res["pile_position_error_m"] = {"median": _pct(perrs, 0.5), "max": max(perrs) if perrs else None,
+                                    "samples": perrs}
+    res["seen_piles_vacuumed_in_180s"] = seen_in_time
+    return res

@@ -1,0 +1,325 @@
+// Joh's logic against worked numbers: geometry and the section 2 pile placement, the
+// odometry history, steering, perception of vision results (image to floor with Joh's
+// camera), and the network's rules on scripted inputs (which CM runs when).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+
+#include "pal/core/params.hpp"
+#include "robots/joh/brain.hpp"
+#include "robots/joh/geometry.hpp"
+#include "robots/joh/steer.hpp"
+
+namespace {
+
+using namespace joh;
+
+std::string source(const std::string& rel) { return std::string(CLEANING_SOURCE_DIR) + "/" + rel; }
+
+JohConfig config() {
+  pal::Params p = pal::Params::load(source("config/joh.yaml"));
+  JohConfig c = JohConfig::load(p);
+  p.node("motor_bus");
+  p.get<double>("lockstep_settle_timeout_s", 0.0);
+  p.finish();  // every key of the file is read
+  return c;
+}
+
+TEST(Geometry, ComposeAndBack) {
+  const Pose a{1.0, 2.0, M_PI / 2};
+  const Point p = compose(a, Point{1.0, 0.0});  // 1 m ahead of a robot facing +y
+  EXPECT_NEAR(p.x, 1.0, 1e-12);
+  EXPECT_NEAR(p.y, 3.0, 1e-12);
+  const Point q = to_local(a, p);
+  EXPECT_NEAR(q.x, 1.0, 1e-12);
+  EXPECT_NEAR(q.y, 0.0, 1e-12);
+  const Pose b = compose(a, Pose{0.5, 0.0, M_PI});
+  EXPECT_NEAR(b.x, 1.0, 1e-12);
+  EXPECT_NEAR(b.y, 2.5, 1e-12);
+  EXPECT_NEAR(std::abs(b.theta), M_PI / 2, 1e-12);
+}
+
+TEST(Geometry, PilePlacedInOdometry) {
+  // Joh at (2, 1) facing +x in its odometry; the vision server sees Flo 2 m ahead, 1 m to
+  // the left, facing back at Joh (heading pi); Flo reports the pile 0.3 m behind it.
+  const Pose joh{2.0, 1.0, 0.0};
+  const Pose flo = compose(joh, Pose{2.0, 1.0, M_PI});
+  const Point pile = place_pile(flo, {-0.3, 0.0});
+  EXPECT_NEAR(pile.x, 4.3, 1e-12);  // behind Flo, which faces -x: further along +x
+  EXPECT_NEAR(pile.y, 2.0, 1e-12);
+}
+
+TEST(OdometryHistory, InterpolatesAndRefusesFarOutside) {
+  OdometryHistory h(5.0);
+  h.add(1'000'000, {0, 0, 0});
+  h.add(2'000'000, {1, 0, 0.2});
+  const auto m = h.at(1'250'000);
+  ASSERT_TRUE(m);
+  EXPECT_NEAR(m->x, 0.25, 1e-12);
+  EXPECT_NEAR(m->theta, 0.05, 1e-12);
+  EXPECT_TRUE(h.at(2'100'000));      // within slack: the newest
+  EXPECT_FALSE(h.at(3'000'000));     // too far in the future
+  EXPECT_FALSE(h.at(500'000));       // older than the history
+  h.add(8'000'000, {2, 0, 0});       // the first samples fall out (kept 5 s)
+  EXPECT_FALSE(h.at(1'250'000));
+}
+
+TEST(Steer, StraightWhenClearTurnsAwayFromAWall) {
+  const JohConfig c = config();
+  const Steer open = steer({}, 0.0, 0.25, c);
+  EXPECT_NEAR(open.w, 0.0, 1e-12);
+  EXPECT_NEAR(open.v, 0.25, 1e-12);
+  // A wall 0.6 m ahead: it turns hard along it, hardly moving on.
+  std::vector<Point> wall;
+  for (double y = -3; y <= 3; y += 0.05) wall.push_back({0.6, y});
+  const Steer along = steer(wall, 0.0, 0.25, c);
+  EXPECT_FALSE(along.blocked);
+  EXPECT_NEAR(std::abs(along.w), c.max_turn, 1e-12);
+  EXPECT_LT(along.v, 0.02);
+  // In a box (walls 0.45 m ahead and to both sides): nothing is open: turn on the spot.
+  wall.clear();
+  for (double y = -0.45; y <= 0.45; y += 0.05) wall.push_back({0.45, y});
+  for (double x = -3; x <= 0.45; x += 0.05) wall.push_back({x, 0.45}), wall.push_back({x, -0.45});
+  const Steer blocked = steer(wall, 0.0, 0.25, c);
+  EXPECT_TRUE(blocked.blocked);
+  EXPECT_EQ(blocked.v, 0.0);
+  EXPECT_NE(blocked.w, 0.0);
+  // An obstacle 1 m ahead, slightly left: it steers right of it.
+  const Steer right = steer({{1.0, 0.05}, {1.0, 0.15}}, 0.0, 0.25, c);
+  EXPECT_LT(right.w, 0.0);
+  // Sonar: an echo at 0.2 m straight ahead is a point 0.4 m ahead (ring radius 0.2).
+  SonarScan s{true, {0.0}, {0.2}, 3.0, 0.2};
+  const auto pts = sonar_points(s);
+  ASSERT_EQ(pts.size(), 3u);
+  EXPECT_NEAR(pts[1].x, 0.4, 1e-12);
+  EXPECT_NEAR(clearance(pts, 0.0, c.half_width), 0.4 * std::cos(0.17), 1e-9);
+}
+
+cleaning::litter_seen_t litter_at(const JohConfig& c, int64_t utime, double x, double y, float strength = 1.0f) {
+  cleaning::litter_seen_t m{};
+  m.utime = utime;
+  const auto px = c.camera.floor_to_image({x, y});
+  EXPECT_TRUE(px.has_value());
+  m.n = 1;
+  m.u = {static_cast<float>(px->x())};
+  m.v = {static_cast<float>(px->y())};
+  m.floor_x = {static_cast<float>(x)};
+  m.floor_y = {static_cast<float>(y)};
+  m.strength = {strength};
+  return m;
+}
+
+TEST(Perception, LitterPlacedWithThePoseOfItsFrame) {
+  const JohConfig c = config();
+  Perception per(c);
+  // Joh drives along +x at 0.2 m/s; the frame at t=1 s (x=0.2) shows litter 2 m ahead,
+  // and its result arrives at t=2 s, when Joh is at x=0.4.
+  for (int k = 0; k <= 200; ++k) per.on_odometry(k * 10'000, {0.002 * k, 0, 0});
+  per.update(2.0);
+  per.on_litter(litter_at(c, 1'000'000, 2.0, 0.3), 2.0);
+  per.on_litter(litter_at(c, 1'000'000, 2.0, 0.3), 2.0);  // a second sighting makes it a target
+  const LitterTarget* t = per.target();
+  ASSERT_NE(t, nullptr);
+  EXPECT_NEAR(t->p.x, 2.2, 0.01);  // 0.2 + 2.0, not 0.4 + 2.0
+  EXPECT_NEAR(t->p.y, 0.3, 0.01);
+  EXPECT_GT(per.litter_confidence(), 0.9);
+  // Weak responses do not count; nothing more seen: the confidence decays to 0.
+  per.on_litter(litter_at(c, 1'500'000, 1.0, -0.5, 0.1f), 2.0);
+  per.update(6.0);
+  EXPECT_EQ(per.litter_confidence(), 0.0);
+}
+
+TEST(Perception, FreeSpaceObstacleFromTheLowestNonCarpetCell) {
+  const JohConfig c = config();
+  Perception per(c);
+  per.on_odometry(0, {0, 0, 0});
+  per.update(0.0);
+  cleaning::free_space_t m{};
+  m.utime = 0;
+  m.rows = static_cast<int16_t>(c.grid_rows);
+  m.cols = static_cast<int16_t>(c.grid_cols);
+  m.n = m.rows * m.cols;
+  m.value.assign(static_cast<std::size_t>(m.n), 0.5f);
+  m.is_free.assign(static_cast<std::size_t>(m.n), true);
+  // Column 8 (just right of the middle) is blocked from row 6 up.
+  for (int r = 0; r <= 6; ++r) m.is_free[static_cast<std::size_t>(r * m.cols + 8)] = false;
+  per.on_free_space(m, 0.5);
+  per.update(0.5);
+  const auto obs = per.obstacles_body();
+  ASSERT_EQ(obs.size(), 1u);
+  const auto f = c.camera.image_to_floor({8 * 20.0 + 9.5, 7 * 20.0 - 0.5});
+  ASSERT_TRUE(f);
+  EXPECT_NEAR(obs[0].x, f->x(), 1e-9);
+  EXPECT_NEAR(obs[0].y, f->y(), 1e-9);
+  EXPECT_LT(obs[0].y, 0.0);  // right of the axis
+  per.update(5.0);           // stale
+  EXPECT_TRUE(per.obstacles_body().empty());
+  EXPECT_FALSE(per.vision_ok());
+}
+
+cleaning::flo_pose_t flo_seen(int64_t utime, double x, double y, double h) {
+  cleaning::flo_pose_t m{};
+  m.utime = utime;
+  m.visible = true;
+  m.n_tracked = 10;
+  m.x = x, m.y = y, m.heading = h;
+  return m;
+}
+
+std::vector<unsigned char> pile_bytes(float x, float y) {
+  std::vector<unsigned char> b;
+  for (float f : {x, y, 0.0f}) {
+    uint32_t u;
+    std::memcpy(&u, &f, 4);
+    for (int i = 0; i < 4; ++i) b.push_back(static_cast<unsigned char>(u >> (8 * i)));
+  }
+  return b;
+}
+
+TEST(Perception, SectionTwoPileFromFlosPoseAndReport) {
+  const JohConfig c = config();
+  Perception per(c);
+  // Joh stands at (1, 0) facing +y in its odometry. Flo is 2 m ahead of it, facing Joh's
+  // right (-pi/2 relative), turning on the spot; it reports the pile 0.25 m behind it.
+  for (int k = 0; k <= 1000; ++k) per.on_odometry(k * 10'000, {1.0, 0.0, M_PI / 2});
+  per.update(10.0);
+  per.on_radio("dump_start", {}, 5'000'000, 5.0);
+  EXPECT_TRUE(per.dump_announced());
+  for (int k = 0; k < 20; ++k)
+    per.on_flo(flo_seen(8'000'000 + k * 100'000, 2.0 + (k % 2 ? 0.02 : -0.02), 0.0, -M_PI / 2), 10.0);
+  EXPECT_TRUE(per.flo_dumping());
+  per.on_radio("pile", pile_bytes(-0.25f, 0.0f), 9'900'000, 10.0);
+  per.update(10.5);
+  EXPECT_EQ(per.piles_placed, 0);  // waiting for sightings after the report's time
+  per.update(13.1);                // none came within place_wait_s: placed from those there are
+  ASSERT_EQ(per.piles_placed, 1);
+  const PileEstimate* p = per.pile();
+  ASSERT_NE(p, nullptr);
+  // Flo at (1, 2) in odometry facing +x... (Joh faces +y, Flo -pi/2 relative: world 0);
+  // 0.25 m behind it is (0.75, 2).
+  EXPECT_NEAR(p->p.x, 0.75, 1e-6);
+  EXPECT_NEAR(p->p.y, 2.0, 1e-6);
+  EXPECT_FALSE(per.dump_announced());
+  // A report with no sighting of Flo around its time is not placed.
+  per.on_radio("pile", pile_bytes(-0.25f, 0.0f), 30'000'000, 30.0);
+  per.update(34.0);
+  EXPECT_EQ(per.piles_placed, 1);
+  EXPECT_EQ(per.piles_unplaced, 1);
+}
+
+TEST(Perception, FlosHeadingTurnedByTheSquareMarkerIsResolvedByItsTravel) {
+  const JohConfig c = config();
+  Perception per(c);
+  for (int k = 0; k <= 600; ++k) per.on_odometry(k * 10'000, {0, 0, 0});
+  per.update(6.0);
+  // Flo 2 m ahead drives to Joh's left (+y) at 0.2 m/s: heading +pi/2. The server says
+  // pi/2 at first, then (the marker seen turned) 0, then pi.
+  const double said[] = {M_PI / 2, M_PI / 2, M_PI / 2, M_PI / 2, 0.0, 0.0, M_PI, M_PI, -M_PI / 2};
+  for (int k = 0; k < 9; ++k) per.on_flo(flo_seen(1'000'000 + k * 500'000, 2.0, 0.1 * k, said[k]), 6.0);
+  ASSERT_TRUE(per.last_flo());
+  EXPECT_NEAR(wrap(per.last_flo()->odom.theta - M_PI / 2), 0.0, 1e-9);
+  EXPECT_NEAR(per.last_flo()->odom.y, 0.8, 1e-9);
+  // Turning on the spot (no travel) it follows the last heading through the turns.
+  per.on_flo(flo_seen(5'500'000, 2.0, 0.8, 0.3), 6.0);
+  EXPECT_NEAR(wrap(per.last_flo()->odom.theta - (M_PI / 2 + 0.3)), 0.0, 1e-9);
+  per.on_flo(flo_seen(5'800'000, 2.0, 0.8, 0.6 - M_PI / 2), 6.0);
+  EXPECT_NEAR(wrap(per.last_flo()->odom.theta - (M_PI / 2 + 0.6)), 0.0, 1e-9);
+}
+
+// The network's rules on scripted inputs: which CM Joh's network selects.
+class JohNetwork : public ::testing::Test {
+ protected:
+  JohNetwork() : cfg_(config()), brain_(cfg_, source("config/networks/joh.yaml")) {}
+  // Steps n ticks standing still (motors ready); returns the active CM.
+  std::string run(int n, bool bump = false) {
+    for (int k = 0; k < n; ++k) {
+      s_.t += 0.01;
+      s_.utime = static_cast<int64_t>(std::llround(s_.t * 1e6));
+      s_.bump = bump;
+      cmd_ = brain_.step(s_);
+    }
+    return brain_.active();
+  }
+  void vision(int64_t frame_utime) {
+    cleaning::free_space_t m{};
+    m.utime = frame_utime;
+    m.rows = static_cast<int16_t>(cfg_.grid_rows);
+    m.cols = static_cast<int16_t>(cfg_.grid_cols);
+    m.n = m.rows * m.cols;
+    m.value.assign(static_cast<std::size_t>(m.n), 0.5f);
+    m.is_free.assign(static_cast<std::size_t>(m.n), true);
+    brain_.perception().on_free_space(m, s_.t);
+  }
+  JohConfig cfg_;
+  Brain brain_;
+  Sensors s_;
+  Command cmd_;
+};
+
+TEST_F(JohNetwork, WandersOnFreeSpaceSonarWithoutVisionBumpReflexFirst) {
+  EXPECT_EQ(run(50), "SonarWander");  // no vision yet
+  vision(s_.utime);
+  EXPECT_EQ(run(50), "Wander");
+  EXPECT_GT(cmd_.v, 0.0);
+  EXPECT_GT(cmd_.tool, 1.0);          // vacuum on while wandering
+  EXPECT_EQ(run(5, true), "BumpReflex");
+  EXPECT_EQ(run(20), "BumpReflex");   // held while it backs off
+  EXPECT_LT(cmd_.v, 0.0);
+  EXPECT_EQ(brain_.blackboard().bumps, 1);
+  vision(s_.utime);
+  EXPECT_EQ(run(250), "Wander");      // the reflex is over (hold_s)
+  // Vision stops: after vision.stale_s the visual FDs lose confidence.
+  EXPECT_EQ(run(350), "SonarWander");
+}
+
+TEST_F(JohNetwork, DodgesSomeoneWalkingAtItFromBehind) {
+  vision(s_.utime);
+  s_.sonar.valid = true;
+  s_.sonar.angle = {0.0, M_PI / 2, M_PI, -M_PI / 2};
+  s_.sonar.range = {3.0, 3.0, 1.2, 3.0};
+  s_.sonar.max_range = 3.0;
+  EXPECT_EQ(run(20), "Wander");
+  // An echo behind closes from 0.9 m at 0.6 m/s (Joh standing still): someone walking at it.
+  for (int k = 0; k < 4; ++k) {
+    s_.sonar.range[2] = 0.9 - 0.06 * k;
+    s_.sonar.utime = s_.utime + 1;
+    run(10);
+  }
+  EXPECT_EQ(run(10), "Dodge");
+  EXPECT_GT(cmd_.v, 0.0);             // away from it: forwards
+  EXPECT_GE(brain_.blackboard().dodges, 1);
+  // A still echo at the same range is no reason to dodge: after hold_s, back to Wander.
+  vision(s_.utime);
+  EXPECT_EQ(run(250), "Wander");
+}
+
+TEST_F(JohNetwork, VacuumServoesOnLitterThenTrackFloDuringADump) {
+  vision(s_.utime);
+  run(20);
+  auto& per = brain_.perception();
+  per.on_litter(litter_at(cfg_, s_.utime, 2.0, 0.5), s_.t);
+  per.on_litter(litter_at(cfg_, s_.utime, 2.0, 0.5), s_.t);
+  EXPECT_EQ(run(30), "Vacuum");
+  EXPECT_GT(cmd_.w, 0.0);             // the litter is to the left
+  EXPECT_GT(cmd_.tool, 1.0);
+  // Flo announces a dump and is in view: watching Flo comes first.
+  per.on_radio("dump_start", {}, s_.utime, s_.t);
+  per.on_flo(flo_seen(s_.utime - 100'000, 2.0, -0.8, 0.0), s_.t);
+  per.on_flo(flo_seen(s_.utime, 2.0, -0.8, 0.0), s_.t);  // two sightings: Flo in view
+  EXPECT_EQ(run(30), "TrackFlo");
+  EXPECT_LT(cmd_.w, 0.0);             // Flo is to the right
+  // The report: the pile is placed, then Joh goes there (the litter target aged out).
+  const int64_t report = s_.utime;
+  per.on_radio("pile", pile_bytes(-0.3f, 0.0f), report, s_.t);
+  vision(s_.utime);
+  run(60);
+  EXPECT_EQ(per.piles_placed, 0);
+  per.on_flo(flo_seen(report + 500'000, 2.0, -0.8, 0.0), s_.t);  // a sighting after the report
+  run(10);
+  EXPECT_EQ(per.piles_placed, 1);
+  vision(s_.utime);
+  EXPECT_EQ(run(450), "GoToPile");
+}
+
+}  // namespace
