@@ -1,6 +1,6 @@
 // `abba`: run a network in a scripted world, or draw it.
 //   abba run NET.yaml --ticks N [--steps-per-tick K] [--script COND.yaml] [--trace OUT.jsonl]
-//            [--seed S --noise SIGMA] [--load-learnt F] [--save-learnt F]
+//            [--seed S --noise SIGMA] [--load-learnt F] [--save-learnt F] [--until-goals]
 //   abba dot NET.yaml [--links derived] [-o out.dot]
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
@@ -54,7 +54,7 @@ std::string shell_quote(const std::string& s) {
 
 int run(const std::string& net_path, long long ticks, std::optional<int> steps, const std::string& script_path,
         const std::string& trace_path, unsigned seed, double noise, const std::string& load_learnt,
-        const std::string& save_learnt) {
+        const std::string& save_learnt, bool until_goals) {
   const abba::Registry registry = abba::Registry::with_builtins();
   auto net = abba::io::load_network_file(net_path, registry);
   if (steps) {
@@ -90,7 +90,23 @@ int run(const std::string& net_path, long long ticks, std::optional<int> steps, 
       n.set_fd_value(f, v < 0.0 ? 0.0 : (v > 1.0 ? 1.0 : v));
     }
   };
-  for (long long t = 0; t < ticks; ++t) net->tick(before_update);
+  // The first tick at which every goal the network started with holds at once: with
+  // permanent goals the network keeps acting afterwards (selection always finds a ready CM
+  // as theta decays, and the only ready ones may undo a goal), so "at the end" alone would
+  // hide that the goals were reached.
+  auto all_hold = [&] {
+    for (const auto& text : initial_goals)
+      if (!net->holds(net->parse_literal(text))) return false;
+    return !initial_goals.empty();
+  };
+  std::optional<long long> first_all;
+  for (long long t = 0; t < ticks; ++t) {
+    net->tick(before_update);
+    if (!first_all && all_hold()) {
+      first_all = static_cast<long long>(net->current_tick());
+      if (until_goals) break;
+    }
+  }
 
   std::cout << "active sequence:";
   for (const auto& s : narrator.sequence) std::cout << " " << s;
@@ -104,6 +120,8 @@ int run(const std::string& net_path, long long ticks, std::optional<int> steps, 
     if (h) std::cout << " " << text;
   }
   std::cout << "\nall goals hold at the end: " << (all ? "yes" : "no") << "\n";
+  std::cout << "all goals first held together at tick: " << (first_all ? std::to_string(*first_all) : "never")
+            << "\n";
   if (!save_learnt.empty()) abba::io::save_learnt_file(*net, save_learnt);
   return 0;
 }
@@ -165,6 +183,8 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0.0, 1.0));
   run_cmd->add_option("--load-learnt", load_learnt, "learnt state to apply before the run")->check(CLI::ExistingFile);
   run_cmd->add_option("--save-learnt", save_learnt, "where to save the learnt state after the run");
+  bool until_goals = false;
+  run_cmd->add_flag("--until-goals", until_goals, "stop at the first tick at which every goal holds");
 
   auto* dot_cmd = app.add_subcommand("dot", "Graphviz of a network (SVG and PNG too when -o is given)");
   std::string dot_net, links, out_path;
@@ -177,7 +197,7 @@ int main(int argc, char** argv) {
     if (run_cmd->parsed()) {
       std::optional<int> k;
       if (steps_opt->count() > 0) k = steps;
-      return run(net_path, ticks, k, script_path, trace_path, seed, noise, load_learnt, save_learnt);
+      return run(net_path, ticks, k, script_path, trace_path, seed, noise, load_learnt, save_learnt, until_goals);
     }
     return dot(dot_net, links, out_path);
   } catch (const std::exception& e) {

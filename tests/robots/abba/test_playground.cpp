@@ -83,6 +83,23 @@ TEST(Playground, SussmanAnomalyReachesBothGoalsAndRepeatsToTheBit) {
   EXPECT_TRUE(both);
 }
 
+TEST(Playground, UntilGoalsStopsWhereEveryGoalFirstHolds) {
+  // Run on, the network keeps moving A on and off B (the only ready CMs once both hold);
+  // the first tick at which both hold is reported either way, and --until-goals stops there.
+  const CmdResult on = run("run " + kNets + "maes/sussman_anomaly.yaml --ticks 200");
+  ASSERT_EQ(on.status, 0) << on.out;
+  const auto at = on.out.find("all goals first held together at tick: ");
+  ASSERT_NE(at, std::string::npos) << on.out;
+  const long tick = std::stol(on.out.substr(at + 39));
+  EXPECT_GT(tick, 0);
+  const CmdResult stop = run("run " + kNets + "maes/sussman_anomaly.yaml --ticks 200 --until-goals");
+  ASSERT_EQ(stop.status, 0) << stop.out;
+  EXPECT_NE(stop.out.find("all goals hold at the end: yes"), std::string::npos) << stop.out;
+  EXPECT_NE(stop.out.find("all goals first held together at tick: " + std::to_string(tick)), std::string::npos)
+      << stop.out;
+  EXPECT_EQ(stop.out.find("goals achieved: OnBC OnAB OnBC OnAB OnAB"), std::string::npos) << stop.out;
+}
+
 TEST(Playground, Figure8WithScriptAndSteps) {
   const std::string script = kTmp + "/cond.yaml";
   std::system(("mkdir -p " + kTmp).c_str());
