@@ -23,6 +23,13 @@ def radio(seq, size, dst="joh"):
     return m.encode()
 
 
+def link_rate(robot):
+    """A robot's link bit rate as config/unix_host.yaml sets it (its own, else the default)."""
+    import yaml
+    cfg = yaml.safe_load(open(os.path.join(ROOT, "config/unix_host.yaml")))
+    return float((cfg["links"].get(robot) or {}).get("bit_rate", cfg["link"]["bit_rate"]))
+
+
 def start_host(*extra):
     return subprocess.Popen([os.path.join(BUILD, "bin/unix_host"), "--log-level", "warn"] + list(extra),
                             stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
@@ -50,12 +57,14 @@ def test_relays_at_the_link_rate_and_counts_in_health():
         assert [m.seq for _, m in got] == list(range(10))
         assert all(m.payload == bytes([m.seq]) * 40 for _, m in got)
         size = len(radio(0, 40))
-        leg = (size + 8) * 10 / 9600.0
-        # The last of 10 back-to-back messages arrives after 10 up-link airtimes plus one
-        # down-link airtime and two latencies: the link's rate, not LCM's.
+        up, down = (link_rate(r) for r in ("flo", "joh"))
+        up_leg, down_leg = (size + 8) * 10 / up, (size + 8) * 10 / down
+        # The last of 10 back-to-back messages arrives after 10 up-link airtimes (Flo's link)
+        # plus one down-link airtime (Joh's) and two latencies: the links' rates, not LCM's.
+        expected = 10 * up_leg + down_leg + 0.04
         last = got[-1][0] - t0
-        assert last >= 11 * leg + 0.04 - 0.05, last
-        assert last < 11 * leg + 0.04 + 0.5, last
+        assert last >= expected - 0.05, (last, expected)
+        assert last < expected + 0.5, (last, expected)
         h = [x for x in health if x.name == "unix_host"][-1]
         counters = dict(zip(h.counter_names, h.counter_values))
         assert counters["flo_up.delivered"] == 10
