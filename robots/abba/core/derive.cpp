@@ -43,6 +43,8 @@ void Network::derive() {
   std::vector<std::uint32_t> psize(ncm, 0);
   std::vector<std::uint32_t> n_l(nlit, 0);
   blocked_.assign(ncm, 0);
+  live_.assign(ncm, 0);
+  for (CmId m = 0; m < ncm; ++m) live_[m] = cms_[m].alive ? 1 : 0;
   for (CmId m = 0; m < ncm; ++m) {
     lits_begin[m] = static_cast<std::uint32_t>(lits.size());
     const CmSlot& slot = cms_[m];
@@ -258,7 +260,7 @@ void Network::derive() {
 void Network::compute_ready() {
   // Branch-free over the literals: their truth is random to the branch predictor.
   for (CmId m = 0; m < cms_.size(); ++m) {
-    unsigned r = (cms_[m].alive && blocked_[m] == 0) ? 1u : 0u;
+    unsigned r = (live_[m] != 0 && blocked_[m] == 0) ? 1u : 0u;
     for (std::uint32_t i = pre_begin_[m]; i < pre_begin_[m + 1]; ++i) r &= lit_holds(pre_[i].lit) ? 1u : 0u;
     ready_[m] = static_cast<std::uint8_t>(r);
   }

@@ -245,6 +245,9 @@ class Network : private BuildContext {
   std::vector<double> c_;               // confidence per FD slot
   std::vector<std::uint8_t> holds_fd_;  // C > T per FD slot
   std::vector<std::uint8_t> ready_;
+  // cms_[m].alive as bytes (rebuilt by derive(), which every add and remove triggers): the
+  // step reads it for every CM, and a CmSlot is hundreds of bytes, a cache line apiece.
+  std::vector<std::uint8_t> live_;
   std::vector<std::uint8_t> blocked_;   // a precondition names an unbound marker
   double theta_;
   CmId active_ = kNone;

@@ -88,7 +88,7 @@ void Network::spread_step() {
   // Apply, clamp at 0, normalise to the mean pi.
   double sum = 0.0;
   for (CmId m = 0; m < ncm; ++m) {
-    if (!cms_[m].alive) continue;
+    if (live_[m] == 0) continue;
     const double in = sit[m] + goal[m] + prot[m] + succ[m] + pred[m] + conf[m];
     const double v = a_[m] + in;
     a_[m] = v > 0.0 ? v : 0.0;
