@@ -19,6 +19,7 @@ import time
 import canopen
 import pytest
 from canopen.sdo.exceptions import SdoAbortedError
+from canopen_pdo import map_drive_pdos
 
 HARNESS_DIR = os.environ.get("MOTOR_HARNESS_DIR", "")
 DRIVE = os.path.join(HARNESS_DIR, "motor_drive_harness")
@@ -109,24 +110,7 @@ def test_python_master_drives_our_nodes(eds, network):
         assert e.value.code == 0x06090011
 
         # PDO mapping by SDO, done by python's PDO module (CiA 301 procedure).
-        node.tpdo.read()
-        node.rpdo.read()
-        node.tpdo[1].clear()
-        node.tpdo[1].add_variable(0x6041)
-        node.tpdo[1].add_variable(0x606C)
-        node.tpdo[1].trans_type = 1
-        node.tpdo[1].enabled = True
-        node.tpdo[2].clear()
-        node.tpdo[2].add_variable(0x6064)
-        node.tpdo[2].trans_type = 1
-        node.tpdo[2].enabled = True
-        node.tpdo.save()
-        node.rpdo[1].clear()
-        node.rpdo[1].add_variable(0x6040)
-        node.rpdo[1].add_variable(0x60FF)
-        node.rpdo[1].trans_type = 255
-        node.rpdo[1].enabled = True
-        node.rpdo.save()
+        map_drive_pdos(node)
         assert node.sdo[0x1A00][0].raw == 2
         assert node.sdo[0x1A00][2].raw == 0x606C0020
 

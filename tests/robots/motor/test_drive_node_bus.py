@@ -15,6 +15,8 @@ import can
 import canopen
 import pytest
 
+from canopen_pdo import map_drive_pdos
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.normpath(os.path.join(HERE, "..", "..", ".."))
 DRIVE_NODE = os.environ.get("DRIVE_NODE", "")
@@ -240,24 +242,7 @@ def test_python_canopen_master_drives_drive_node(tmp_path):
         with pytest.raises(canopen.sdo.exceptions.SdoAbortedError) as e:
             node.sdo.upload(0x2222, 0)
         assert e.value.code == 0x06020000
-        node.tpdo.read()
-        node.rpdo.read()
-        node.tpdo[1].clear()
-        node.tpdo[1].add_variable(0x6041)
-        node.tpdo[1].add_variable(0x606C)
-        node.tpdo[1].trans_type = 1
-        node.tpdo[1].enabled = True
-        node.tpdo[2].clear()
-        node.tpdo[2].add_variable(0x6064)
-        node.tpdo[2].trans_type = 1
-        node.tpdo[2].enabled = True
-        node.tpdo.save()
-        node.rpdo[1].clear()
-        node.rpdo[1].add_variable(0x6040)
-        node.rpdo[1].add_variable(0x60FF)
-        node.rpdo[1].trans_type = 255
-        node.rpdo[1].enabled = True
-        node.rpdo.save()
+        map_drive_pdos(node)
         node.setup_402_state_machine(read_pdos=False)
         net.unsubscribe(node.rpdo[1].cob_id)  # udpmc hands python its own RPDO back
         node.nmt.state = "OPERATIONAL"
