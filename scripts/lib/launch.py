@@ -213,9 +213,16 @@ def main(argv):
     # The logger sees every message of a lockstep burst: give its socket a large buffer.
     sep = "&" if "?" in a.lcm_url else "?"
     logger_url = a.lcm_url if "recv_buf_size" in a.lcm_url else f"{a.lcm_url}{sep}recv_buf_size=4194304"
+    # On a busy machine the set can outrun it (a burst fills even that buffer while the logger
+    # waits for a core): run it ahead of the set where we may (root), as it is the record.
+    def logger_first():
+        try:
+            os.nice(-5)
+        except PermissionError:
+            pass
     logger = subprocess.Popen(["lcm-logger", f"--lcm-url={logger_url}", "-f", "-q", os.path.join(out, "run.lcmlog")],
                               stdout=open(os.path.join(logs, "lcm-logger.log"), "wb"), stderr=subprocess.STDOUT,
-                              start_new_session=True)
+                              start_new_session=True, preexec_fn=logger_first)
     mon = Monitor(a.lcm_url)
     wall0 = time.monotonic()
     for p in procs:
