@@ -2,6 +2,8 @@
 
 #include <poll.h>
 
+#include <cerrno>
+
 #include <spdlog/spdlog.h>
 
 namespace pal {
@@ -38,7 +40,9 @@ void LcmNode::subscribe_raw(const std::string& channel, RawHandler handler, int 
 }
 
 bool LcmNode::handle(int timeout_ms) {
+  errno = 0;
   const int r = lcm_.handleTimeout(timeout_ms);
+  if (r < 0 && errno == EINTR) return false;   // a signal (a stop request) woke the wait
   if (r < 0) throw Error("LCM: handle failed on '{}'", url_);
   return r > 0;
 }

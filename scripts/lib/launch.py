@@ -14,6 +14,7 @@ import time
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
 DEFAULT_LCM_URL = "udpm://239.255.76.67:7667?ttl=0"
+RECORDER = "recorder"   # the recorder's lockstep participant name
 CAN_DEFAULT = {"flo": "vcan0", "joh": "vcan1"}
 
 
@@ -185,7 +186,7 @@ def main(argv):
         # the designer's correlations (and repeats), and leaves what it learnt behind.
         learnt = ["--set", f"abba.learnt_file={os.path.join(out, r + '.learnt.yaml')}"] if r in ("flo", "joh") else []
         add(r, r, ["--bus", can_url(a.can, r)] + learnt)
-    participants = [p.name for p in procs]
+    participants = [p.name for p in procs] + ([RECORDER] if lockstep else [])
     sim_argv = [os.path.join(bindir, "sim"), "--name", "sim"] + common + [
         "--scenario", os.path.abspath(a.scenario), "--seed", str(a.seed), "--duration", str(a.duration),
         "--robots", ",".join(a.robots), "--map", os.path.join(out, "map.png"),
@@ -193,7 +194,7 @@ def main(argv):
     sim_argv += (["--lockstep", "--participants", ",".join(participants)] if lockstep else ["--rtf", str(rtf)])
     sim = Proc("sim", sim_argv, logs, False)
 
-    for p in procs + [sim]:
+    for p in procs + [sim, Proc("recorder", [os.path.join(bindir, "lcm_recorder")], logs, False)]:
         if not os.access(p.argv[0], os.X_OK):
             sys.exit(f"scripts/launch: {p.argv[0]} is missing: build first (scripts/build)")
 
@@ -210,19 +211,32 @@ def main(argv):
     signal.signal(signal.SIGINT, on_signal)
     signal.signal(signal.SIGTERM, on_signal)
 
-    # The logger sees every message of a lockstep burst: give its socket a large buffer.
+    # The record: our recorder writes lcm-logger's format; in lockstep it is a participant,
+    # so the set waits for it and a burst on a busy machine cannot overflow its socket (what
+    # lcm-logger lost under load). A large socket buffer and a head start on the CPU (nice -5
+    # where we may) cover the rtf modes, where nothing waits for the record.
     sep = "&" if "?" in a.lcm_url else "?"
     logger_url = a.lcm_url if "recv_buf_size" in a.lcm_url else f"{a.lcm_url}{sep}recv_buf_size=4194304"
-    # On a busy machine the set can outrun it (a burst fills even that buffer while the logger
-    # waits for a core): run it ahead of the set where we may (root), as it is the record.
     def logger_first():
         try:
             os.nice(-5)
         except PermissionError:
             pass
-    logger = subprocess.Popen(["lcm-logger", f"--lcm-url={logger_url}", "-f", "-q", os.path.join(out, "run.lcmlog")],
-                              stdout=open(os.path.join(logs, "lcm-logger.log"), "wb"), stderr=subprocess.STDOUT,
-                              start_new_session=True, preexec_fn=logger_first)
+    rec = {"parts": [], "deaths": [], "proc": None}
+
+    def start_recorder():
+        # A recorder that dies is restarted into the next part of the record (run.1.lcmlog, ...):
+        # what the first one wrote stays as it was.
+        n = len(rec["parts"])
+        part = "run.lcmlog" if n == 0 else f"run.{n}.lcmlog"
+        rec["parts"].append(part)
+        rec["stats"] = os.path.join(out, "recorder.json" if n == 0 else f"recorder.{n}.json")
+        rec["proc"] = subprocess.Popen(
+            [os.path.join(bindir, "lcm_recorder"), f"--lcm-url={logger_url}", "--stats-out", rec["stats"],
+             os.path.join(out, part)] + (["--lockstep", "--name", RECORDER] if lockstep else []),
+            stdout=open(os.path.join(logs, "recorder.log"), "ab"), stderr=subprocess.STDOUT,
+            start_new_session=True, preexec_fn=logger_first)
+    start_recorder()
     mon = Monitor(a.lcm_url)
     wall0 = time.monotonic()
     for p in procs:
@@ -237,6 +251,11 @@ def main(argv):
         if stop["sig"] is not None:
             ended_by = f"signal {stop['sig']}"
             break
+        rc = rec["proc"].poll()
+        if rc is not None:
+            rec["deaths"].append(rc)
+            say(f"the recorder died (exit status {rc}); the record goes on in run.{len(rec['parts'])}.lcmlog")
+            start_recorder()
         rc = sim.poll()
         if rc is not None:
             ended_by = "duration" if rc == 0 else f"sim exited with status {rc}"
@@ -297,11 +316,13 @@ def main(argv):
     for p in everyone:
         p.poll()
     mon.spin(0.2)
-    logger.send_signal(signal.SIGINT)
+    rec["proc"].send_signal(signal.SIGINT)
     try:
-        logger.wait(timeout=3)
+        rec["proc"].wait(timeout=5)
     except subprocess.TimeoutExpired:
-        logger.kill()
+        say("the recorder did not stop within 5 s of SIGINT: killed")
+        rec["proc"].kill()
+        rec["proc"].wait()
     wall = time.monotonic() - wall0
 
     report = {
@@ -317,6 +338,7 @@ def main(argv):
         "processes": {},
         "monitor_decode_errors": mon.decode_errors,
         "lcm_log": "run.lcmlog",
+        "recorder": recorder_report(rec),
     }
     for p in everyone:
         h = mon.health.get(p.name)
@@ -360,6 +382,9 @@ def main(argv):
     with open(os.path.join(out, "report.json"), "w") as f:
         json.dump(report, f, indent=2)
     bad = [n for n, p in report["processes"].items() if p["exit_status"] not in (0,) or p["deaths"]]
+    r = report["recorder"]
+    if r["deaths"] or r["exit_status"] != 0 or r["write_errors"]:
+        bad.append("recorder")
     say(f"{report['sim_seconds']:.1f} sim s in {wall:.1f} wall s; stopped in {stop_seconds:.2f} s")
     for n, p in report["processes"].items():
         say(f"  {n:14s} exit {p['exit_status']!s:4s} restarts {p['restarts']}  decode errors {p['decode_errors']}")
@@ -371,11 +396,29 @@ def main(argv):
     if "piles_announced" in j:
         say(f"  joh: piles announced {j['piles_announced']}, seen made {j['piles_seen_made']}, vacuumed "
             f"{j['piles_vacuumed']}; pile error median {j['pile_position_error_m']['median']}; bumps {j['bumps']}")
+    say(f"  recorder: {r['events']} messages, {r['ticks']} ticks in {', '.join(r['parts'])}"
+        + (f"; died {len(r['deaths'])} times" if r["deaths"] else ""))
     say(f"report: {os.path.join(out, 'report.json')}")
     if bad:
         say(f"processes that did not end cleanly: {', '.join(bad)}")
         return 1
     return 0 if ended_by in ("duration",) or (ended_by or "").startswith("signal") else 1
+
+
+def recorder_report(rec):
+    """What the recorder wrote (its --stats-out of each part), its deaths and exit status."""
+    r = {"parts": rec["parts"], "deaths": rec["deaths"], "exit_status": rec["proc"].returncode,
+         "events": 0, "bytes": 0, "write_errors": 0, "ticks": 0}
+    for n in range(len(rec["parts"])):
+        path = os.path.join(os.path.dirname(rec["stats"]), "recorder.json" if n == 0 else f"recorder.{n}.json")
+        try:
+            with open(path) as f:
+                st = json.load(f)
+        except (OSError, ValueError):
+            continue   # a part whose recorder died wrote no summary
+        for k in ("events", "bytes", "write_errors", "ticks"):
+            r[k] += st.get(k, 0)
+    return r
 
 
 def last_error(p):

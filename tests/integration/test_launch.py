@@ -77,16 +77,19 @@ def test_lockstep_run_brings_up_every_process_and_logs_their_messages(tmp_path):
         assert (out / "logs" / f"{n}.log").stat().st_size > 0, n
 
     cleaning = lcmlog.import_types(BUILD)
-    health_from, ticks = set(), 0
+    health_from, ticks = set(), set()
     for ch, data, _ in lcmlog.events(str(out / "run.lcmlog")):
         if ch == "HEALTH":
             health_from.add(cleaning.health_t.decode(data).name)
         elif ch == "SIM_CLOCK":
-            ticks += 1
+            ticks.add(cleaning.sim_clock_t.decode(data).tick)
     assert health_from == PROCESSES
-    # 20 s at 100 Hz is ticks 0..2000; LCM over UDP may lose a few of a burst on the
-    # logger's socket (FACTS.md), so allow 1%.
-    assert ticks >= 1980, ticks
+    # 20 s at 100 Hz is ticks 0..2000. The recorder is a lockstep participant: the sim waits
+    # for it, so not one tick is missing from the record, however busy the machine.
+    assert ticks == set(range(2001)), sorted(set(range(2001)) - ticks)[:20]
+    rec = rep["recorder"]
+    assert rec["deaths"] == [] and rec["exit_status"] == 0 and rec["write_errors"] == 0, rec
+    assert rec["ticks"] == 2001 and rec["parts"] == ["run.lcmlog"], rec
 
 
 def test_sigint_stops_everything_within_two_seconds(tmp_path):
@@ -122,6 +125,33 @@ def test_a_process_that_dies_is_reported_and_restarted(tmp_path):
     assert joh["restarts"] == 1
     assert "process joh died" in text
     assert p.returncode == 1       # a run with a death does not end cleanly
+
+
+def test_a_recorder_that_dies_is_restarted_into_the_next_part_of_the_record(tmp_path):
+    p, out = start_launch(tmp_path, "--lockstep", "--duration", "600")
+    assert wait_for_health(out, PROCESSES)
+    time.sleep(2.0)
+    pid = int(subprocess.check_output(["pgrep", "-P", str(p.pid), "-f", "bin/lcm_recorder"]).split()[0])
+    size_at_kill = (out / "run.lcmlog").stat().st_size
+    os.kill(pid, signal.SIGKILL)
+    time.sleep(3.0)
+    p.send_signal(signal.SIGINT)
+    text, _ = p.communicate(timeout=30)
+    rep = json.loads((out / "report.json").read_text())
+    rec = rep["recorder"]
+    assert rec["deaths"] == [-9] and rec["parts"] == ["run.lcmlog", "run.1.lcmlog"], rec
+    assert "the recorder died" in text and "run.1.lcmlog" in text
+    assert p.returncode == 1
+    # The first part keeps what was flushed before the kill; the second goes on from there.
+    cleaning = lcmlog.import_types(BUILD)
+    first = [cleaning.sim_clock_t.decode(d).tick for c, d, _ in lcmlog.events(str(out / "run.lcmlog"))
+             if c == "SIM_CLOCK"]
+    second = [cleaning.sim_clock_t.decode(d).tick for c, d, _ in lcmlog.events(str(out / "run.1.lcmlog"))
+              if c == "SIM_CLOCK"]
+    assert (out / "run.lcmlog").stat().st_size >= size_at_kill > 0
+    assert first and second and second[0] > first[-1] and len(second) > 100, (first[-3:], second[:3])
+    # Lockstep waited for the new recorder: none of the ticks it recorded has a gap.
+    assert sorted(set(second)) == list(range(second[0], max(second) + 1))
 
 
 def test_undecodable_messages_are_counted_per_process(tmp_path):
