@@ -1,3 +1,6 @@
 # drive_node: one robot's CiA 402 drives (nodes 1, 2, 3)
 update_hz: 1000                 # wall or sim (not lockstep): drive timers and ramps
 lockstep_sync_timeout_s: 0.05   # lockstep: longest wait for the master's SYNC in a tick
+                                # (used only while the master takes no part in lockstep)
+lockstep_master_absent_s: 2.0   # lockstep: the master has gone if it leaves a tick open this long
+lockstep_master: ""             # lockstep: the master's participant name ("": the robot's name)

@@ -1,9 +1,8 @@
 # flo: the controller
 control_hz: 100
-start_s: 0.0                      # s of its clock before Flo moves (0: as soon as its drives are up,
-                                  # at 0.33 to 0.40 s: runs do not repeat to the bit, see the note)
-lockstep_settle_timeout_s: 0.5    # lockstep: longest wait for the drives' answers in a tick (a loaded
-                                  # machine takes more than 50 ms, and a tick without them does not repeat)
+start_s: 0.0                      # s of its clock before Flo moves (0: as soon as its drives are up)
+lockstep_settle_timeout_s: 2.0    # lockstep: longest wait for the drives' answers in a tick (then
+                                  # 50 ms until they answer again: a dead drive does not stall the run)
 network: networks/flo.yaml        # relative to config/
 motor_bus:                        # the CANopen master (robots/motor/master)
   wheel_radius: 0.05              # m, as the sim's robot

@@ -1,6 +1,7 @@
 # joh: the controller (paper sections 2 and 2.2)
 control_hz: 100
-lockstep_settle_timeout_s: 0.05   # lockstep: longest wait for the drives' answers in a tick
+lockstep_settle_timeout_s: 2.0    # lockstep: longest wait for the drives' answers in a tick (then
+                                  # 50 ms until they answer again: a dead drive does not stall the run)
 network: networks/joh.yaml        # relative to config/
 motor_bus:                        # the CANopen master (robots/motor/master)
   wheel_radius: 0.05              # m, as the sim's robot

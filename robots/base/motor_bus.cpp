@@ -5,6 +5,7 @@
 namespace robots {
 
 namespace {
+constexpr double kSilentSettleTimeoutS = 0.05;
 canopen::Time as_time(int64_t us) { return canopen::Time{us}; }
 }  // namespace
 
@@ -18,7 +19,7 @@ MotorBus::MotorBus(pal::Unit& unit, const std::string& robot, const std::string&
       throw pal::Error("{}", e.what());
     }
   }
-  settle_timeout_s_ = p.get<double>("lockstep_settle_timeout_s", 0.05);
+  settle_timeout_s_ = p.get<double>("lockstep_settle_timeout_s", 2.0);
   bus_ = pal::can::open(url);
   master_ = std::make_unique<motor::master::MotorMaster>(cfg, [this](const pal::can::Frame& f) {
     spdlog::trace("send {:03X} [{}]", f.id, f.dlc);
@@ -26,10 +27,14 @@ MotorBus::MotorBus(pal::Unit& unit, const std::string& robot, const std::string&
   });
   unit.watch_fd(bus_->fd(), [this] { on_frames(); });
   unit.on_poll([this] {
-    if (holding_ && pal::monotonic_us() - hold_start_us_ > static_cast<int64_t>(settle_timeout_s_ * 1e6)) {
-      // A drive that does not answer must not stall the run; the master's own timeouts
-      // (in sim time) deal with it.
+    // A drive that does not answer must not stall the run; the master's own timeouts (in
+    // sim time) deal with it. The wait is long, as a busy machine can delay an answer by
+    // a lot and a cycle cut short does not repeat; after one timeout it is short until the
+    // drives answer again, so a dead drive costs one long wait, not one per tick.
+    const double timeout_s = drives_silent_ ? kSilentSettleTimeoutS : settle_timeout_s_;
+    if (holding_ && pal::monotonic_us() - hold_start_us_ > static_cast<int64_t>(timeout_s * 1e6)) {
       holding_ = false;
+      drives_silent_ = true;
       ++settle_timeouts_;
       spdlog::debug("lockstep: cycle at {} not settled after {} s: waiting for {}", unit_.clock().now_us(),
                     settle_timeout_s_, master_->unsettled_reason());
@@ -52,18 +57,28 @@ void MotorBus::process(const pal::can::Frame& f) {
 }
 
 void MotorBus::on_frames() {
-  // In lockstep, frames are handled inside a tick only (while its cycle settles), each
-  // stamped with that tick's time; what arrives between ticks waits for the next one.
-  const bool now_ok = !unit_.lockstep() || holding_;
+  // In lockstep, frames are handled inside a tick only, while its cycle settles, each
+  // stamped with that tick's time. The frame that settles the cycle is the tick's last:
+  // whatever comes after it (read in the same batch or not) waits for the next tick, so
+  // the split does not depend on how the frames happened to be read.
   while (auto f = bus_->receive(std::chrono::nanoseconds(0))) {
-    if (now_ok) process(*f);
-    else pending_.push_back(*f);
+    if (!unit_.lockstep()) {
+      process(*f);
+    } else if (holding_) {
+      process(*f);
+      if (master_->cycle_settled()) settle();
+    } else {
+      pending_.push_back(*f);
+    }
   }
-  if (holding_ && master_->cycle_settled()) {
-    holding_ = false;
-    spdlog::trace("cycle settled");
-    unit_.release_tick();
-  }
+  if (holding_ && master_->cycle_settled()) settle();
+}
+
+void MotorBus::settle() {
+  holding_ = false;
+  drives_silent_ = false;
+  spdlog::trace("cycle settled");
+  unit_.release_tick();
 }
 
 void MotorBus::command_body(double v, double w) {
@@ -77,6 +92,12 @@ void MotorBus::cycle(int64_t now_us) {
   if (!started_) {
     master_->start(as_time(now_us));
     started_ = true;
+  }
+  if (unit_.lockstep()) {
+    // Everything the drives sent in the last tick was sent before they acknowledged it, so
+    // it is in the socket now, read or not: take all of it into this tick, in bus order,
+    // before this tick's frames go out (the same frames in the same tick, every run).
+    while (auto f = bus_->receive(std::chrono::nanoseconds(0))) pending_.push_back(*f);
   }
   while (!pending_.empty()) {
     process(pending_.front());

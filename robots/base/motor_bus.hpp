@@ -36,6 +36,7 @@ class MotorBus {
  private:
   void on_frames();
   void process(const pal::can::Frame& f);
+  void settle();
   pal::Unit& unit_;
   std::string robot_;
   std::unique_ptr<pal::can::Bus> bus_;
@@ -43,7 +44,8 @@ class MotorBus {
   bool holding_ = false;
   std::deque<pal::can::Frame> pending_;   // lockstep: frames that arrived between ticks
   int64_t hold_start_us_ = 0;
-  double settle_timeout_s_ = 0.05;
+  double settle_timeout_s_ = 2.0;
+  bool drives_silent_ = false;   // the last cycle timed out: do not wait as long again
   int64_t settle_timeouts_ = 0;
   int64_t send_errors_ = 0;
   double last_v_ = 0, last_w_ = 0;

@@ -92,6 +92,42 @@ def test_lockstep_run_brings_up_every_process_and_logs_their_messages(tmp_path):
     assert rec["ticks"] == 2001 and rec["parts"] == ["run.lcmlog"], rec
 
 
+def test_a_lockstep_run_of_the_whole_set_repeats_to_the_bit(tmp_path):
+    """Seven processes, two CAN buses, the radio relay and the vision server: with the same
+    seed, two lockstep runs end in the same world (state hash) after the same commands."""
+    runs = []
+    for k in ("a", "b"):
+        d = tmp_path / k
+        d.mkdir()
+        r, rep, out = run_launch(d, "--lockstep", "--duration", "30", "--seed", "11")
+        assert r.returncode == 0, r.stdout + r.stderr
+        # Per channel: the record interleaves the processes' messages as they happened to arrive.
+        cmds = {}
+        for ch, data, _ in lcmlog.events(str(out / "run.lcmlog")):
+            if ch in ("DRIVE_CMD_FLO", "DRIVE_CMD_JOH", "ODOMETRY_FLO", "ODOMETRY_JOH", "JOH/VISION_FLO"):
+                cmds.setdefault(ch, []).append(data)
+        runs.append((rep, cmds))
+    (ra, ca), (rb, cb) = runs
+    assert ra["state_hash"] == rb["state_hash"]
+    assert len(ca) == 5 and min(len(v) for v in ca.values()) > 50
+    for ch in ca:
+        assert ca[ch] == cb[ch], ch
+    for robot in ("flo", "joh"):
+        assert ra["robots"][robot]["distance_m"] == rb["robots"][robot]["distance_m"] > 0.5, robot
+    # No tick was decided by a wall-clock timeout: the drives closed their SYNC-less ticks
+    # on the master's acknowledgement, the masters never gave up waiting for the drives.
+    cleaning = lcmlog.import_types(BUILD)
+    last = {}
+    for ch, data, _ in lcmlog.events(str(tmp_path / "b" / "run" / "run.lcmlog")):
+        if ch == "HEALTH":
+            h = cleaning.health_t.decode(data)
+            last[h.name] = dict(zip(h.counter_names, h.counter_values))
+    for d in ("drive_flo", "drive_joh"):
+        assert last[d]["lockstep_sync_timeouts"] == 0 and last[d]["syncs"] > 1000, (d, last[d])
+    for m in ("flo", "joh"):
+        assert last[m]["lockstep_settle_timeouts"] == 0, (m, last[m])
+
+
 def test_sigint_stops_everything_within_two_seconds(tmp_path):
     p, out = start_launch(tmp_path, "--rtf", "1", "--duration", "600")
     assert wait_for_health(out, PROCESSES), "processes did not start"

@@ -1,5 +1,7 @@
 // `unix_host`: the UNIX host of the original, relaying between the vision server and the
 // robots and between the robots, over a modelled radio link per robot.
+#include <algorithm>
+
 #include <spdlog/spdlog.h>
 
 #include "pal/unit/unit.hpp"
@@ -48,9 +50,23 @@ std::vector<unix_host::Route> routes(pal::Params& p) {
 
 }  // namespace
 
+namespace {
+struct Arrival {
+  std::string channel;
+  std::vector<uint8_t> data;
+  int64_t utime;
+};
+std::unique_ptr<unix_host::Relay> relay;
+std::vector<Arrival> arrived;   // lockstep: since the last tick
+
+void take(const std::string& channel, const uint8_t* data, size_t size, int64_t utime) {
+  for (const auto& e : relay->receive(channel, data, size, utime))
+    spdlog::warn("relay: channel '{}': {}; refused", e.channel, e.what);
+}
+}  // namespace
+
 int main(int argc, char** argv) {
   pal::UnitMain m("unix_host", "unix_host: radio relay between the robots and the vision server");
-  std::unique_ptr<unix_host::Relay> relay;
   return m.run(argc, argv, [&](pal::Unit& u) {
     auto& p = u.params();
     const auto seed = p.get<uint64_t>("seed", 1);
@@ -63,13 +79,23 @@ int main(int argc, char** argv) {
           u.lcm().publish_raw(ch, d.data(), static_cast<unsigned>(d.size()));
         });
     for (const auto& ch : relay->input_channels()) {
-      u.lcm().subscribe_raw(ch, [&u, &relay](const void* d, int size, const std::string& c, int64_t) {
-        for (const auto& e : relay->receive(c, static_cast<const uint8_t*>(d), static_cast<size_t>(size), u.clock().now_us()))
-          spdlog::warn("relay: channel '{}': {}; refused", e.channel, e.what);
+      u.lcm().subscribe_raw(ch, [&u](const void* d, int size, const std::string& c, int64_t) {
+        const auto* b = static_cast<const uint8_t*>(d);
+        if (u.lockstep()) arrived.push_back({c, std::vector<uint8_t>(b, b + size), u.clock().now_us()});
+        else take(c, b, static_cast<size_t>(size), u.clock().now_us());
       }, 200);
     }
-    u.every(p.get<double>("poll_hz", 100.0), "relay", [&relay](int64_t now) { relay->poll(now); });
-    u.health().add_counter("relay_errors", [&relay] { return static_cast<double>(relay->errors()); });
+    u.every(p.get<double>("poll_hz", 100.0), "relay", [](int64_t now) {
+      // In lockstep, what arrived since the last tick goes onto the links now, by channel:
+      // messages of one tick from several processes (Flo, Joh, the vision server) come in
+      // any order, and the links' random draws (loss, jitter) must not depend on it. Each
+      // keeps the time it arrived; one channel has one publisher, so its order is kept.
+      std::stable_sort(arrived.begin(), arrived.end(), [](const Arrival& a, const Arrival& b) { return a.channel < b.channel; });
+      for (const auto& a : arrived) take(a.channel, a.data.data(), a.data.size(), a.utime);
+      arrived.clear();
+      relay->poll(now);
+    });
+    u.health().add_counter("relay_errors", [] { return static_cast<double>(relay->errors()); });
     for (const auto& [name, l] : relay->links()) {
       const unix_host::RadioLink* link = l.get();
       u.health().add_counter(name + ".delivered", [link] { return static_cast<double>(link->stats().delivered); });

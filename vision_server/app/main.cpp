@@ -75,6 +75,8 @@ int main(int argc, char** argv) {
   std::unique_ptr<Calibrator> calibrator;
   int64_t free_space_msgs = 0, litter_msgs = 0, flo_msgs = 0, flo_visible = 0, camera_models = 0, bad_models = 0;
   int64_t last_error_frame = -1;
+  std::vector<FrameOutput> deferred;                        // lockstep: for the next tick
+  std::function<void(const FrameOutput&)> publish_output;   // outlives the setup
 
   return m.run(argc, argv, [&](pal::Unit& u) {
     auto& p = u.params();
@@ -116,6 +118,17 @@ int main(int argc, char** argv) {
     // (Everything local to this function is captured by value: the callbacks outlive it.)
     // A small queue: when processing falls behind, LCM drops the oldest frames (counted
     // as dropped from the gaps in the frame numbers) rather than lagging ever more.
+    publish_output = [&](const FrameOutput& out) {
+      auto& bus = u.lcm();
+      for (const auto& r : out.results) bus.publish("VISION_RESULTS_" + upper(r.client), r);
+      if (out.free_space) bus.publish("VISION_FREE_SPACE", *out.free_space), ++free_space_msgs;
+      if (out.litter) bus.publish("VISION_LITTER", *out.litter), ++litter_msgs;
+      if (out.flo) {
+        bus.publish("VISION_FLO", *out.flo);
+        ++flo_msgs;
+        flo_visible += out.flo->visible;
+      }
+    };
     lcm.subscribe<image_t>("CAMERA_" + R, [&, unit = &u, calibrating, cal_cfg, isa = cfg.isa](const image_t& img, const std::string& ch, int64_t) {
       if (calibrating) {
         if (calibrator && calibrator->done()) return;
@@ -140,16 +153,19 @@ int main(int argc, char** argv) {
         spdlog::error("{}: {}", ch, out.error);
         last_error_frame = img.frame;
       }
-      auto& bus = unit->lcm();
-      for (const auto& r : out.results) bus.publish("VISION_RESULTS_" + upper(r.client), r);
-      if (out.free_space) bus.publish("VISION_FREE_SPACE", *out.free_space), ++free_space_msgs;
-      if (out.litter) bus.publish("VISION_LITTER", *out.litter), ++litter_msgs;
-      if (out.flo) {
-        bus.publish("VISION_FLO", *out.flo);
-        ++flo_msgs;
-        flo_visible += out.flo->visible;
-      }
+      // In lockstep the results go out from the handler of the tick the sim sent the frame
+      // just before, ahead of its acknowledgement. Published from here they would reach the
+      // relay before or after that tick's clock, as this frame happened to take more or less
+      // time than the sim's next publish, and a run would not repeat.
+      if (unit->lockstep()) deferred.push_back(std::move(out));
+      else publish_output(out);
     }, 2);
+    if (u.lockstep()) {
+      u.on_tick([&](int64_t, int64_t) {
+        for (const auto& o : deferred) publish_output(o);
+        deferred.clear();
+      });
+    }
 
     auto& h = u.health();
     auto c = [&h](const std::string& name, std::function<double()> f) { h.add_counter(name, std::move(f)); };

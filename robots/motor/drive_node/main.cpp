@@ -8,12 +8,15 @@
 #include <spdlog/spdlog.h>
 
 #include "cleaning/drive_state_t.hpp"
+#include "cleaning/lockstep_ack_t.hpp"
 #include "pal/can/bus.hpp"
+#include "pal/simtime/lockstep.hpp"
 #include "pal/unit/unit.hpp"
 #include "robots/motor/drive/drive_set.hpp"
 #include "robots/motor/drive/eds.hpp"
 #include "robots/motor/drive_node/sim_hardware.hpp"
 #include "robots/motor/drive_node/sync_gate.hpp"
+#include "robots/motor/drive_node/tick_closer.hpp"
 
 namespace {
 canopen::Time as_time(int64_t us) { return canopen::Time{us}; }
@@ -49,13 +52,19 @@ int main(int argc, char** argv) {
   std::vector<motor::drive::FirstOrderMotor> motors;
   std::unique_ptr<motor::drive::DriveSet> drives;
   std::unique_ptr<drive_node::SyncGate> gate;
-  int64_t send_errors = 0, sync_timeouts = 0, hold_start_us = 0, last_update_us = -1;
+  std::unique_ptr<drive_node::TickCloser> closer;
+  int64_t send_errors = 0, sync_timeouts = 0, closed_by_master = 0, last_update_us = -1;
   // Outlive setup(): the loop calls them.
   std::function<void(int64_t)> update, publish_command;
+  std::function<int()> read_bus;
   return m.run(argc, argv, [&](pal::Unit& u) {
     auto& p = u.params();
     const double rate = p.get<double>("update_hz", 1000.0);
     const double sync_timeout_s = p.get<double>("lockstep_sync_timeout_s", 0.05);
+    const double master_absent_s = p.get<double>("lockstep_master_absent_s", 2.0);
+    // The lockstep participant that masters this bus (the robot's controller, by default).
+    std::string master = p.get<std::string>("lockstep_master", "");
+    if (master.empty()) master = robot;
     bus = pal::can::open(url);
     auto send = [&bus, &send_errors](const pal::can::Frame& f) {
       if (!bus->send(f)) ++send_errors;
@@ -96,31 +105,48 @@ int main(int argc, char** argv) {
           publish_command(u.clock().now_us());
           u.release_tick();
         });
-    u.watch_fd(bus->fd(), [&] {
+    read_bus = [&] {
       int n = 0;
       while (auto f = bus->receive(std::chrono::nanoseconds(0))) {
         ++n;
         gate->on_frame(*f);
       }
+      return n;
+    };
+    u.watch_fd(bus->fd(), [&] {
+      const int n = read_bus();
       spdlog::trace("read {} frame(s), open {}, buffered {}", n, gate->tick_open(), gate->buffered());
     });
     if (u.lockstep()) {
-      u.on_tick([&](int64_t, int64_t now) {
-        spdlog::trace("tick at {}, {} frame(s) waiting", now, gate->buffered());
+      closer = std::make_unique<drive_node::TickCloser>(drive_node::TickCloser::Options{sync_timeout_s, master_absent_s});
+      u.lcm().subscribe<cleaning::lockstep_ack_t>(pal::kAckChannel,
+          [&, master](const cleaning::lockstep_ack_t& a, const std::string&, int64_t) {
+            if (a.name == master) closer->on_master_ack(a.tick);
+          }, 1000);
+      u.on_tick([&](int64_t tick, int64_t now) {
+        spdlog::trace("tick {} at {}, {} frame(s) waiting", tick, now, gate->buffered());
         u.hold_tick();
-        hold_start_us = pal::monotonic_us();
-        (void)now;
+        closer->on_open(tick, pal::monotonic_us());
         gate->open_tick();
       });
-      u.on_poll([&, sync_timeout_s] {
-        // A master that sends no SYNC (not running, or gone) must not stall the run.
-        if (gate->tick_open() && pal::monotonic_us() - hold_start_us > static_cast<int64_t>(sync_timeout_s * 1e6)) {
-          gate->close_without_sync();
-          update(u.clock().now_us());
+      u.on_poll([&] {
+        if (!gate->tick_open()) return;
+        const auto v = closer->check(pal::monotonic_us());
+        if (v == drive_node::TickCloser::Verdict::Wait) return;
+        if (v == drive_node::TickCloser::Verdict::MasterDone) {
+          // The master's frames of this tick were sent before its acknowledgement: they are
+          // in the socket now. Its SYNC, if it sent one, closes the tick as usual.
+          read_bus();
+          if (!gate->tick_open()) return;
+          ++closed_by_master;
+        } else {
+          // A master that sends no SYNC (not running, or gone) must not stall the run.
           ++sync_timeouts;
-          publish_command(u.clock().now_us());
-          u.release_tick();
         }
+        gate->close_without_sync();
+        update(u.clock().now_us());
+        publish_command(u.clock().now_us());
+        u.release_tick();
       });
     } else {
       u.every(rate, "drives", [&](int64_t now) {
@@ -132,6 +158,7 @@ int main(int argc, char** argv) {
     auto& h = u.health();
     h.add_counter("can_send_errors", [&] { return static_cast<double>(send_errors); });
     h.add_counter("lockstep_sync_timeouts", [&] { return static_cast<double>(sync_timeouts); });
+    h.add_counter("lockstep_closed_by_master", [&] { return static_cast<double>(closed_by_master); });
     h.add_counter("syncs", [&] { return static_cast<double>(gate->syncs()); });
     h.add_counter("can_rx", [&] { return static_cast<double>(bus->stats().frames_in); });
     h.add_counter("can_tx", [&] { return static_cast<double>(bus->stats().frames_out); });
