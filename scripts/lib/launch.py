@@ -2,6 +2,7 @@
 """The run contract: start the whole process set on a scenario, show progress, stop it
 cleanly at the end or on Ctrl-C, and leave run.lcmlog, logs/ and report.json in --out."""
 import argparse
+import ctypes
 import datetime
 import json
 import os
@@ -60,6 +61,20 @@ def can_url(mode, robot):
     return f"auto:{iface}:239.74.163.2:{port}"   # SocketCAN if the interface exists, else this udpmc bus
 
 
+_LIBC = ctypes.CDLL(None, use_errno=True)   # prctl, loaded before any fork
+_LAUNCHER_PID = os.getpid()
+
+
+def die_with_launcher():
+    """In the child, before exec: SIGKILL when the launcher dies (PR_SET_PDEATHSIG), so a
+    launcher killed by a test's timeout or by SIGKILL leaves no process set behind. Each child
+    has a session of its own (a Ctrl-C reaches the launcher only, which stops them in order)."""
+    PR_SET_PDEATHSIG = 1
+    _LIBC.prctl(PR_SET_PDEATHSIG, signal.SIGKILL, 0, 0, 0)
+    if os.getppid() != _LAUNCHER_PID:   # the launcher died before prctl: do not start at all
+        os._exit(1)
+
+
 class Proc:
     def __init__(self, name, argv, log_dir, participant):
         self.name, self.argv, self.log_dir, self.participant = name, argv, log_dir, participant
@@ -72,7 +87,8 @@ class Proc:
     def start(self):
         self.log = open(os.path.join(self.log_dir, f"{self.name}.log"), "ab")
         self.popen = subprocess.Popen(self.argv, stdout=self.log, stderr=subprocess.STDOUT,
-                                      stdin=subprocess.DEVNULL, start_new_session=True)
+                                      stdin=subprocess.DEVNULL, start_new_session=True,
+                                      preexec_fn=die_with_launcher)
         self.exit_status = None
 
     def poll(self):
@@ -218,6 +234,7 @@ def main(argv):
     sep = "&" if "?" in a.lcm_url else "?"
     logger_url = a.lcm_url if "recv_buf_size" in a.lcm_url else f"{a.lcm_url}{sep}recv_buf_size=4194304"
     def logger_first():
+        die_with_launcher()
         try:
             os.nice(-5)
         except PermissionError:

@@ -190,6 +190,23 @@ def test_a_recorder_that_dies_is_restarted_into_the_next_part_of_the_record(tmp_
     assert sorted(set(second)) == list(range(second[0], max(second) + 1))
 
 
+def test_a_killed_launcher_leaves_no_process_behind(tmp_path):
+    # A test's timeout or a user's kill -9 must not leave a process set running.
+    p, out = start_launch(tmp_path, "--rtf", "1", "--duration", "600")
+    assert wait_for_health(out, PROCESSES)
+    children = [int(x) for x in subprocess.check_output(["pgrep", "-P", str(p.pid)]).split()]
+    assert len(children) == len(PROCESSES) + 1, children      # the set and the recorder
+    p.kill()
+    p.wait()
+    end = time.time() + 5
+    alive = children
+    while alive and time.time() < end:
+        alive = [c for c in children if os.path.exists(f"/proc/{c}") and
+                 open(f"/proc/{c}/stat").read().split()[2] != "Z"]
+        time.sleep(0.1)
+    assert alive == [], alive
+
+
 def test_undecodable_messages_are_counted_per_process(tmp_path):
     p, out = start_launch(tmp_path, "--rtf", "1", "--duration", "600")
     assert wait_for_health(out, PROCESSES)

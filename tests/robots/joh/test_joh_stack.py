@@ -155,7 +155,12 @@ def test_vision_server_killed_and_restarted(tmp_path):
         argv = open(f"/proc/{vision}/cmdline").read().split("\0")[:-1]
         time.sleep(20)                       # some sim seconds with vision
         os.kill(vision, signal.SIGKILL)
-        time.sleep(25)                       # the sim drops it (10 s wall) and runs on without
+        # The sim drops it (10 s wall) and runs on without it for a while; then it is back.
+        deadline = time.monotonic() + 60
+        while time.monotonic() < deadline and "'vision_server' has not acknowledged" not in open(
+                os.path.join(out, "logs", "sim.log")).read():
+            time.sleep(0.2)
+        time.sleep(3)
         restarted = subprocess.Popen(argv, cwd=ROOT, stdout=open(os.path.join(out, "logs", "vision_server.restarted.log"), "wb"),
                                      stderr=subprocess.STDOUT)
         text, _ = launcher.communicate(timeout=600)
