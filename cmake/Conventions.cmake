@@ -79,11 +79,10 @@ macro(cleaning_add_subdirectories)
 endmacro()
 
 # The whole-mission tests (a robot's or the team's stack for simulated minutes, asserting the
-# mission figures) do not yet repeat to the bit: the drives' bring-up in lockstep still
-# depends on wall-clock timeouts, and a chaotic lab turns that into different runs. Until it
-# does, they are registered but disabled by default so that CI stays trustworthy; run them
-# with -DCLEANING_MISSION_TESTS=ON (ctest shows them as "Not Run (Disabled)" otherwise).
-option(CLEANING_MISSION_TESTS "enable the whole-mission tests that do not yet repeat to the bit" OFF)
+# mission figures) run in lockstep with a fixed seed and repeat to the bit. They are the
+# longest tests (a few minutes each): -DCLEANING_MISSION_TESTS=OFF registers them disabled,
+# for a quicker round while working on something else (ctest shows "Not Run (Disabled)").
+option(CLEANING_MISSION_TESTS "run the whole-mission tests (minutes each)" ON)
 function(cleaning_mission_tests)
   if(NOT CLEANING_MISSION_TESTS)
     set_tests_properties(${ARGN} PROPERTIES DISABLED TRUE)
