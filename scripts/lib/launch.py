@@ -377,6 +377,9 @@ def main(argv):
         report["litter"] = sm["litter"]
         report["piles"] = sm["piles"]
         report["state_hash"] = sm["state_hash"]
+        # The sim's own clock at its end: the monitor (a best-effort LCM listener) can miss
+        # the last ticks on a loaded machine.
+        report["sim_seconds"] = sm.get("sim_seconds", report["sim_seconds"])
         for name, rm in sm.get("robots", {}).items():
             report["robots"].setdefault(name, {}).update(rm)
     elif mon.metrics is not None:
