@@ -39,23 +39,11 @@ steer:
   max_turn_rad_s: 1.0
   sonar_stop_m: 0.40
   turn_bias: 0.25
-wander:                           # the lane along the wall (robots/joh/patrol.hpp): Flo's piles are ~0.6 m out
-  wall_side: 1                    # +1: wall on the left, as Flo follows it
-  lane_m: 1.15                    # body centre to the wall
-  lane_drift_m: 0.25              # the lane's distance drifts by this...
-  lane_period_s: 150.0            # ...over this, so that laps sweep new floor
-  gain_rad_per_m: 0.8
-  max_rad: 0.5
-  seek_rad: 0.0                   # no wall within reach on that side: straight on until steering meets one
-  reach_m: 1.7
-  island_m: 18.0                  # a full turn towards the wall side within this travel: furniture, leave it
-  escape_m: 4.0                   # straight on this far after leaving it
 litter:
   merge_m: 0.35
   min_strength: 0.25
   max_range_m: 3.0
-  seen_hold_s: 6.0                # the interest operator finds a pile in ~1 frame of 4 (recall 0.26): hold between finds
-  max_misses: 8                   # frames in a row with its place well in view and no find: gone
+  seen_hold_s: 2.5
   blind_s: 12.0
   blind_zone_m: 0.95
 bump:

@@ -5,7 +5,6 @@
 #include <memory>
 
 #include "robots/abba/core/network.hpp"
-#include "robots/joh/patrol.hpp"
 
 namespace joh {
 
@@ -47,29 +46,16 @@ class FnFd final : public abba::FeatureDetector {
 };
 
 // Wander: drive where the floor is free (paper 2.2, Figure 4a), vacuum on, so that litter
-// on open floor is picked up on the way. The heading it prefers keeps it in a lane along
-// the wall (robots/joh/patrol.hpp), where Flo leaves its piles and passes by itself; the
-// lane's distance drifts slowly so that successive laps cover new floor.
+// on open floor is picked up on the way. The heading it prefers drifts slowly from side to
+// side so that successive runs cover new floor.
 class WanderCm final : public abba::CompetenceModule {
  public:
-  WanderCm(Blackboard& bb, bool sonar_only) : bb_(bb), sonar_only_(sonar_only), island_(bb.cfg.patrol) {}
-  void activate(CmContext&) override { last_ = bb_.s.odo; }
+  WanderCm(Blackboard& bb, bool sonar_only) : bb_(bb), sonar_only_(sonar_only) {}
   CmStatus iterate(CmContext&) override {
     const auto& c = bb_.cfg;
     bb_.cmd.tool = c.vacuum_rad_s;
+    const double desired = 0.6 * std::sin(bb_.s.t / 23.0) * std::sin(bb_.s.t / 7.1);
     const auto obs = bb_.obstacles();
-    const Pose& o = bb_.s.odo;
-    const double ds = std::hypot(o.x - last_.x, o.y - last_.y);
-    path_ += ds;
-    if (island_.update(ds, wrap(o.theta - last_.theta))) {
-      // Circling furniture in the middle of the room: leave it, straight on for a while.
-      escape_until_ = path_ + c.patrol.escape_m;
-      island_.reset();
-    }
-    last_ = o;
-    PatrolConfig pc = c.patrol;
-    pc.lane_m += c.lane_drift_m * std::sin(2 * M_PI * bb_.s.t / c.lane_period_s);
-    const double desired = path_ < escape_until_ ? 0.0 : patrol_heading(sonar_only_ ? sonar_points(bb_.s.sonar) : obs, pc);
     const Steer st = steer(obs, desired, sonar_only_ ? 0.6 * c.speed : c.speed, c);
     bb_.cmd.v = st.v;
     bb_.cmd.w = st.w;
@@ -87,9 +73,6 @@ class WanderCm final : public abba::CompetenceModule {
   Blackboard& bb_;
   bool sonar_only_;
   int turn_dir_ = 0;
-  IslandMonitor island_;
-  Pose last_;
-  double path_ = 0, escape_until_ = -1;
 };
 
 // Vacuum: servo on the interest operator's litter (its image position to the floor, kept

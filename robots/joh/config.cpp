@@ -29,16 +29,6 @@ JohConfig JohConfig::load(pal::Params& p) {
   c.max_turn = p.get<double>("steer.max_turn_rad_s", c.max_turn);
   c.sonar_stop = p.get<double>("steer.sonar_stop_m", c.sonar_stop);
   c.wander_turn_bias = p.get<double>("steer.turn_bias", c.wander_turn_bias);
-  c.patrol.side = p.get<int>("wander.wall_side", c.patrol.side);
-  c.patrol.lane_m = p.get<double>("wander.lane_m", c.patrol.lane_m);
-  c.patrol.gain = p.get<double>("wander.gain_rad_per_m", c.patrol.gain);
-  c.patrol.max_rad = p.get<double>("wander.max_rad", c.patrol.max_rad);
-  c.patrol.seek_rad = p.get<double>("wander.seek_rad", c.patrol.seek_rad);
-  c.patrol.reach_m = p.get<double>("wander.reach_m", c.patrol.reach_m);
-  c.patrol.island_m = p.get<double>("wander.island_m", c.patrol.island_m);
-  c.patrol.escape_m = p.get<double>("wander.escape_m", c.patrol.escape_m);
-  c.lane_drift_m = p.get<double>("wander.lane_drift_m", c.lane_drift_m);
-  c.lane_period_s = p.get<double>("wander.lane_period_s", c.lane_period_s);
   c.pid.kp = p.get<double>("vacuum.pid.kp", c.pid.kp);
   c.pid.ki = p.get<double>("vacuum.pid.ki", c.pid.ki);
   c.pid.kd = p.get<double>("vacuum.pid.kd", c.pid.kd);
@@ -50,7 +40,6 @@ JohConfig JohConfig::load(pal::Params& p) {
   c.litter_min_strength = p.get<double>("litter.min_strength", c.litter_min_strength);
   c.litter_max_range_m = p.get<double>("litter.max_range_m", c.litter_max_range_m);
   c.litter_seen_hold_s = p.get<double>("litter.seen_hold_s", c.litter_seen_hold_s);
-  c.litter_max_misses = p.get<int>("litter.max_misses", c.litter_max_misses);
   c.litter_blind_s = p.get<double>("litter.blind_s", c.litter_blind_s);
   c.blind_zone_m = p.get<double>("litter.blind_zone_m", c.blind_zone_m);
   c.bump_hold_s = p.get<double>("bump.hold_s", c.bump_hold_s);

@@ -5,7 +5,6 @@
 
 #include "pal/core/params.hpp"
 #include "robots/base/reliable_radio.hpp"
-#include "robots/joh/patrol.hpp"
 #include "vision_server/sensing/camera_model.hpp"
 
 namespace joh {
@@ -33,10 +32,6 @@ struct JohConfig {
   double max_turn = 1.0;            // rad/s
   double sonar_stop = 0.40;         // m: a sonar this close in the corridor blocks it
   double wander_turn_bias = 0.25;   // score per rad of turning away from straight ahead
-  // Wander's lane along the wall (robots/joh/patrol.hpp); its distance drifts by
-  // lane_drift_m over lane_period_s so that the laps sweep new floor.
-  PatrolConfig patrol;
-  double lane_drift_m = 0.4, lane_period_s = 120.0;
   // Vacuum servo (interest operator target, PID on bearing).
   PidGains pid;
   double vacuum_speed = 0.18;       // m/s approaching litter
@@ -44,8 +39,7 @@ struct JohConfig {
   double litter_merge_m = 0.35;     // detections this close are the same pile
   double litter_min_strength = 0.25;
   double litter_max_range_m = 3.0;
-  double litter_seen_hold_s = 2.5;  // LitterInView held this long after a sighting (radio latency, sparse detections)
-  int litter_max_misses = 8;        // frames in a row without it, its place well in view: gone
+  double litter_seen_hold_s = 2.5;  // LitterInView held this long after a sighting (radio latency)
   double litter_blind_s = 12.0;     // a target in the blind zone ahead is kept this long
   double blind_zone_m = 0.95;       // the camera sees the floor from about this far ahead
   // Bump reflex.

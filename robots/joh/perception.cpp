@@ -74,26 +74,21 @@ void Perception::on_litter(const cleaning::litter_seen_t& m, double now_s) {
       t.last_seen = ft;
       t.strength = m.strength[static_cast<std::size_t>(i)];
       ++t.hits;
-      t.misses = 0;
       matched[static_cast<std::size_t>(best)] = true;
     } else {
       targets_.push_back({next_target_++, p, ft, ft, m.strength[static_cast<std::size_t>(i)], 1});
       matched.push_back(true);
     }
   }
-  // A target well inside the view that this frame does not show may be gone (vacuumed, or
-  // a passing glint); but the interest operator finds a pile in only about one frame in
-  // four, so only a run of such frames drops it.
-  std::vector<int> gone;
+  // A target well inside the view that this frame does not show is gone (vacuumed, or a
+  // passing glint): after a few such frames it is dropped.
   for (std::size_t k = 0; k < matched.size() && k < targets_.size(); ++k) {
     if (matched[k]) continue;
     const Point b = to_local(*at, targets_[k].p);
     const double bearing = std::atan2(b.y, b.x);
-    if (b.x > cfg_.blind_zone_m + 0.3 && std::abs(bearing) < 0.4 && std::hypot(b.x, b.y) < cfg_.litter_max_range_m - 0.3 &&
-        ++targets_[k].misses > cfg_.litter_max_misses)
-      gone.push_back(targets_[k].id);
+    if (b.x > cfg_.blind_zone_m + 0.3 && std::abs(bearing) < 0.4 && std::hypot(b.x, b.y) < cfg_.litter_max_range_m - 0.3)
+      targets_[k].hits = std::max(0, targets_[k].hits - 2), targets_[k].last_seen -= 0.5;
   }
-  for (int id : gone) target_done(id);
 }
 
 void Perception::on_flo(const cleaning::flo_pose_t& m, double now_s) {

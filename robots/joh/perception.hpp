@@ -24,7 +24,6 @@ struct LitterTarget {
   double first_seen = 0, last_seen = 0;  // frame times, s
   double strength = 0;
   int hits = 0;
-  int misses = 0;          // frames in a row that showed its place well in view without it
 };
 
 struct FloSighting {

@@ -9,7 +9,6 @@
 #include "pal/core/params.hpp"
 #include "robots/joh/brain.hpp"
 #include "robots/joh/geometry.hpp"
-#include "robots/joh/patrol.hpp"
 #include "robots/joh/steer.hpp"
 
 namespace {
@@ -97,64 +96,6 @@ TEST(Steer, StraightWhenClearTurnsAwayFromAWall) {
   EXPECT_NEAR(clearance(pts, 0.0, c.half_width), 0.4 * std::cos(0.17), 1e-9);
 }
 
-TEST(Patrol, KeepsItsLaneAlongTheWallOnItsSide) {
-  PatrolConfig c;  // wall on the left
-  c.lane_m = 1.1, c.gain = 1.2, c.max_rad = 0.7, c.seek_rad = 0.45, c.reach_m = 2.5;
-  auto wall_at = [](double y) {
-    std::vector<Point> w;
-    for (double x = -1; x <= 3; x += 0.1) w.push_back({x, y});
-    return w;
-  };
-  // In the lane: straight on.
-  EXPECT_NEAR(side_distance(wall_at(1.1), c), 1.1, 1e-12);
-  EXPECT_NEAR(patrol_heading(wall_at(1.1), c), 0.0, 1e-12);
-  // Too far from the wall: towards it (left); too near: away (right), bounded.
-  EXPECT_NEAR(patrol_heading(wall_at(1.6), c), c.gain * 0.5, 1e-12);
-  EXPECT_LT(patrol_heading(wall_at(0.6), c), 0.0);
-  EXPECT_NEAR(patrol_heading(wall_at(0.2), c), -c.max_rad, 1e-12);
-  // No wall on its side (only one on the right, or too far): veer left to find one.
-  EXPECT_NEAR(patrol_heading(wall_at(-0.8), c), c.seek_rad, 1e-12);
-  EXPECT_NEAR(patrol_heading(wall_at(2.8), c), c.seek_rad, 1e-12);
-  EXPECT_LT(side_distance({}, c), 0.0);
-  // Something far ahead is not beside it.
-  EXPECT_LT(side_distance({{2.5, 0.5}}, c), 0.0);
-  // The wall on the right: the same, mirrored.
-  c.side = -1;
-  EXPECT_NEAR(patrol_heading(wall_at(-1.6), c), -c.gain * 0.5, 1e-12);
-  EXPECT_NEAR(patrol_heading(wall_at(1.0), c), -c.seek_rad, 1e-12);
-  // As configured: no wall within reach on its side, straight on.
-  const JohConfig jc = config();
-  EXPECT_NEAR(patrol_heading(wall_at(jc.patrol.reach_m + 0.2), jc.patrol), 0.0, 1e-12);
-}
-
-TEST(Patrol, AFullTurnTowardsTheWallSideIsAnIsland) {
-  PatrolConfig c;  // wall on the left
-  c.island_m = 12.0;
-  // Around the room, wall on the left: right turns at the corners, never an island.
-  IslandMonitor room(c);
-  for (int lap = 0; lap < 3; ++lap)
-    for (int k = 0; k < 400; ++k) EXPECT_FALSE(room.update(0.05, k % 100 == 99 ? -M_PI / 2 : 0.0));
-  // Around a desk 1.5 m across, wall on the left: a full left turn in about 9 m.
-  IslandMonitor desk(c);
-  bool island = false;
-  for (int k = 0; k < 200 && !island; ++k) island = desk.update(0.05, 2 * M_PI / 180);
-  EXPECT_TRUE(island);
-  // Wiggling left and right along a wall nets nothing.
-  IslandMonitor wiggle(c);
-  for (int k = 0; k < 1000; ++k) EXPECT_FALSE(wiggle.update(0.05, (k / 20) % 2 ? 0.1 : -0.1));
-  // A full left turn stretched over more than island_m is a room's wall, not furniture.
-  IslandMonitor slow(c);
-  for (int k = 0; k < 400; ++k) EXPECT_FALSE(slow.update(0.05, 2 * M_PI / 350));
-}
-
-TEST(Patrol, ConfiguredLaneIsBeyondFlosPiles) {
-  // Flo leaves its piles about 0.6 m out from the wall: Joh's lane passes beside them,
-  // far enough out that its body (half-width) clears them and they come into view ahead.
-  const JohConfig c = config();
-  EXPECT_GT(c.patrol.lane_m - c.lane_drift_m, 0.6 + c.half_width);
-  EXPECT_LT(c.patrol.lane_m + c.lane_drift_m, 0.6 + 1.4);
-}
-
 cleaning::litter_seen_t litter_at(const JohConfig& c, int64_t utime, double x, double y, float strength = 1.0f) {
   cleaning::litter_seen_t m{};
   m.utime = utime;
@@ -185,30 +126,8 @@ TEST(Perception, LitterPlacedWithThePoseOfItsFrame) {
   EXPECT_GT(per.litter_confidence(), 0.9);
   // Weak responses do not count; nothing more seen: the confidence decays to 0.
   per.on_litter(litter_at(c, 1'500'000, 1.0, -0.5, 0.1f), 2.0);
-  per.update(1.0 + c.litter_seen_hold_s + 0.5);
+  per.update(6.0);
   EXPECT_EQ(per.litter_confidence(), 0.0);
-}
-
-TEST(Perception, APileTheDetectorMissesInSomeFramesStaysATarget) {
-  const JohConfig c = config();
-  Perception per(c);
-  for (int k = 0; k <= 100; ++k) per.on_odometry(k * 10'000, {0, 0, 0});
-  per.update(1.0);
-  per.on_litter(litter_at(c, 900'000, 2.0, 0.1), 1.0);
-  per.on_litter(litter_at(c, 950'000, 2.0, 0.1), 1.0);
-  ASSERT_NE(per.target(), nullptr);
-  cleaning::litter_seen_t none{};
-  // Frames showing its place without it (the operator's usual misses): still a target...
-  none.utime = 1'000'000;
-  for (int k = 0; k < c.litter_max_misses; ++k) per.on_litter(none, 1.0);
-  ASSERT_NE(per.target(), nullptr);
-  // ...a find resets the count...
-  per.on_litter(litter_at(c, 1'000'000, 2.0, 0.1), 1.0);
-  for (int k = 0; k < c.litter_max_misses; ++k) per.on_litter(none, 1.0);
-  ASSERT_NE(per.target(), nullptr);
-  // ...and one miss more in a row than that: gone (vacuumed, or a glint).
-  per.on_litter(none, 1.0);
-  EXPECT_EQ(per.target(), nullptr);
 }
 
 TEST(Perception, FreeSpaceObstacleFromTheLowestNonCarpetCell) {
@@ -400,7 +319,7 @@ TEST_F(JohNetwork, VacuumServoesOnLitterThenTrackFloDuringADump) {
   run(10);
   EXPECT_EQ(per.piles_placed, 1);
   vision(s_.utime);
-  EXPECT_EQ(run(static_cast<int>(100 * cfg_.litter_seen_hold_s)), "GoToPile");
+  EXPECT_EQ(run(450), "GoToPile");
 }
 
 }  // namespace
