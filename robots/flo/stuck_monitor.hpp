@@ -1,0 +1,40 @@
+#pragma once
+// Notices Flo wedged (its wheels, which stand out of the body, caught between chair or desk
+// legs its sensors did not see): the wheels then slip, so the encoders report a turn that
+// never happens. Within `window_s`, a turn of `turn` rad by odometry while no sonar range
+// changed by `change` m (turning changes every range that is not the maximum), or `travel`
+// m driven while no range changed and there is an echo ahead or behind (which driving
+// changes), is such a wedge; Flo then backs straight out the way it came (Brain).
+#include <deque>
+#include <vector>
+
+namespace flo {
+
+struct StuckMonitorConfig {
+  double window_s = 2.0;
+  double turn = 0.8;     // rad turned by odometry within the window
+  double travel = 0.3;   // m driven by odometry within the window
+  double change = 0.06;  // m: no echo changed by more than this (the sonar noise is 1 cm)
+};
+
+class StuckMonitor {
+ public:
+  explicit StuckMonitor(StuckMonitorConfig c = {}) : cfg_(c) {}
+  // One control tick: the time, the odometry pose, and the sonar ranges (bearings in the
+  // robot frame) when a new reading came (empty otherwise). Returns whether Flo is wedged.
+  bool update(double t, double x, double y, double theta, const std::vector<double>& angles,
+              const std::vector<double>& sonar, double sonar_max);
+  void reset() { hist_.clear(); }
+
+ private:
+  struct Sample {
+    double t, turned, travelled;
+    std::vector<double> ranges;
+  };
+  StuckMonitorConfig cfg_;
+  std::deque<Sample> hist_;
+  double turned_ = 0, travelled_ = 0, last_x_ = 0, last_y_ = 0, last_theta_ = 0;
+  bool first_ = true;
+};
+
+}  // namespace flo

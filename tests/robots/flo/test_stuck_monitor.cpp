@@ -1,0 +1,69 @@
+// The wedge check on scripted odometry and sonar.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "robots/flo/stuck_monitor.hpp"
+
+namespace {
+
+const std::vector<double> kAngles = {0, M_PI / 4, M_PI / 2, 3 * M_PI / 4, M_PI, 5 * M_PI / 4, 3 * M_PI / 2, 7 * M_PI / 4};
+
+// 8 echoes at 0.3..1.0 m, with a little noise, every 0.1 s; the heading turning at w rad/s,
+// driving at v m/s (by odometry).
+bool run(flo::StuckMonitor& m, double w, double range_rate, double seconds, double& t, double v = 0) {
+  static double th = 0, x = 0;
+  if (t == 0) th = 0, x = 0;
+  bool stuck = false;
+  for (int i = 0; i < static_cast<int>(seconds * 100); ++i, t += 0.01, th += w * 0.01, x += v * 0.01) {
+    std::vector<double> sonar;
+    if (i % 10 == 0)
+      for (int k = 0; k < 8; ++k) sonar.push_back(0.3 + 0.1 * k + range_rate * t + 0.01 * std::sin(7.0 * i + k));
+    stuck = m.update(t, x, 0, th, kAngles, sonar, 3.0) || stuck;
+  }
+  return stuck;
+}
+
+TEST(StuckMonitor, TurningByOdometryWhileTheSonarSeesNoChangeIsAWedge) {
+  flo::StuckMonitor m;
+  double t = 0;
+  EXPECT_TRUE(run(m, 0.9, 0.0, 3.0, t));
+}
+
+TEST(StuckMonitor, ATurnTheSonarSeesIsNone) {
+  flo::StuckMonitor m;
+  double t = 0;
+  EXPECT_FALSE(run(m, 0.9, 0.1, 5.0, t));  // the echoes move 10 cm a second
+}
+
+TEST(StuckMonitor, DrivingByOdometryWhileTheEchoBehindStaysIsAWedge) {
+  flo::StuckMonitor m;
+  double t = 0;
+  EXPECT_TRUE(run(m, 0.0, 0.0, 3.0, t, 0.2));
+}
+
+TEST(StuckMonitor, DrivingWhileTheEchoesMoveIsNone) {
+  flo::StuckMonitor m;
+  double t = 0;
+  EXPECT_FALSE(run(m, 0.0, 0.2, 5.0, t, 0.2));
+}
+
+TEST(StuckMonitor, DrivingStraightAlongAWallIsNone) {
+  flo::StuckMonitor m;
+  double t = 0;
+  EXPECT_FALSE(run(m, 0.0, 0.0, 5.0, t));  // no turn: unchanged ranges say nothing
+  EXPECT_FALSE(run(m, 0.2, 0.0, 3.0, t));  // a slow turn (0.6 rad in 3 s) neither
+}
+
+TEST(StuckMonitor, NoEchoAtAllSaysNothing) {
+  flo::StuckMonitor m;
+  bool stuck = false;
+  for (int i = 0; i < 300; ++i)
+    stuck = m.update(0.01 * i, 0, 0, 0.9 * 0.01 * i, kAngles, i % 10 == 0 ? std::vector<double>(8, 3.0) : std::vector<double>{},
+                     3.0) ||
+            stuck;
+  EXPECT_FALSE(stuck);
+}
+
+}  // namespace
