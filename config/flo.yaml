@@ -16,6 +16,10 @@ whiskers:                         # as the sim's Flo (sim/world/scenario.cpp def
   touch_deflection: 0.02          # above this a whisker touches
   front_hit_deflection: 0.5       # a front whisker bent this far is FrontHit (less: Follow turns)
   wall_hold_s: 0.3                # ObstacleOnLeft held after the last contact
+wheels:                           # the left wheel stands out of the body (the sim's: spheres of 5 cm at 0.17 m)
+  guard: false                    # Follow keeps the left wheel clear of what the left front whisker feels (wheel_guard.hpp)
+  reach_m: 0.22                   # its outer edge from the centre
+  clearance_m: 0.02               # Follow turns out so that what the left front whisker feels clears it by this
 wall:                             # wall following (paper 2.1)
   set_distance_m: 0.29            # centre to wall: the brush (y to +0.30 m) reaches the wall
   speed_m_s: 0.2
@@ -33,6 +37,9 @@ dump:
   turn_rate_rad_s: 1.0
   min_travel_m: 0.55
   max_travel_m: 2.0               # without open floor by then: turn and try another line
+  leg_distance_m: 0.0             # begun nearer than this to a leg the wheel guard felt (a desk's: 1.6, longer than its leg spacing): follow on first (0: off)
+  clear_max_s: 20.0               # following on past legs at most this long
+  give_up_s: 0.0                  # still none this long after the dump began (a corridor, try 40): keep the load, sweep on (0: never)
   sonar_clearance_m: 0.6
   front_block_m: 0.35
 seek:
@@ -43,11 +50,14 @@ seek:
   corner_turn_rad_s: 0.7
   inner_corner_creep_m_s: 0.03    # Follow: creeping while turning right at a front contact
   inner_corner_hold_s: 0.6        # and on turning this long after the front is free (no wall estimate meanwhile)
+  leave_doors: false              # a door recognised (its open leaf, its gap) is left as an island, not gone through
   island_travel_m: 10.0           # a full left turn within this while following: furniture, leave it
 stop:
   reverse_speed_m_s: 0.06
   turn_rad_s: 0.9
   front_sonar_m: 0.12
+  backout_s: 0.0                  # wedged (stuck_monitor.hpp: wheels slipping, the sonar sees no motion): back straight out this long (try 2; 0: off)
+  backout_speed_m_s: 0.1
   hold_s: 0.5                     # FrontHit held this long after the hit: Stop backs off 3 cm
 landmarks:                        # whisker feature detectors (robots/flo/landmarks.hpp)
   wall_length_m: 1.0              # followed this far along one line: a wall

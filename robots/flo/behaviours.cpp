@@ -83,6 +83,39 @@ class FrontHitFd final : public abba::FeatureDetector {
   double last_c_ = 0;
 };
 
+// Follow's command: round an inner corner, keep the left wheel clear of a leg, or track the
+// wall with the PID.
+void follow_command(Blackboard& bb) {
+  const auto& c = bb.cfg;
+  if (bb.corner_turn()) {
+    // An inner corner or an obstacle ahead, not yet a hit: turn right round it, creeping,
+    // until the left whiskers can find the new wall.
+    bb.cmd.v = c.corner_creep;
+    bb.cmd.w = -c.stop_turn;
+  } else if (bb.guard.advice() == WheelGuard::Advice::TurnOut) {
+    // Something between Flo and the wall (a leg) just ahead of the left wheel: turn out on
+    // the spot (driving on would bring the wheel to it before the turn clears it).
+    bb.cmd.v = 0;
+    bb.cmd.w = -c.stop_turn;
+    bb.pid.reset();
+  } else if (bb.guard.advice() == WheelGuard::Advice::Hold) {
+    // Turned out far enough: straight on until the axle has passed it.
+    bb.cmd.v = c.corner_speed;
+    bb.cmd.w = 0;
+    bb.pid.reset();
+  } else if (bb.filter.valid()) {
+    const double psi = bb.filter.angle();
+    const double v = c.follow_speed * std::clamp(std::cos(2 * psi), 0.3, 1.0);
+    const double e = bb.filter.distance() - c.set_distance;
+    bb.cmd.v = v;
+    bb.cmd.w = bb.pid.update(e, -v * std::sin(psi), bb.dt);
+  } else {
+    // One whisker only (the wall's end or a start): bend towards the wall.
+    bb.cmd.v = c.corner_speed;
+    bb.cmd.w = bb.left_front_touch() ? -0.3 : c.corner_turn;
+  }
+}
+
 // Follow: the PID on the filter's wall distance, brush down (sweeping).
 class FollowCm final : public abba::CompetenceModule {
  public:
@@ -92,24 +125,8 @@ class FollowCm final : public abba::CompetenceModule {
     bb_.tool = bb_.cfg.brush_sweep;
   }
   abba::CmStatus iterate(abba::CmContext&) override {
-    const auto& c = bb_.cfg;
-    bb_.tool = c.brush_sweep;
-    if (bb_.corner_turn()) {
-      // An inner corner or an obstacle ahead, not yet a hit: turn right round it, creeping,
-      // until the left whiskers can find the new wall.
-      bb_.cmd.v = c.corner_creep;
-      bb_.cmd.w = -c.stop_turn;
-    } else if (bb_.filter.valid()) {
-      const double psi = bb_.filter.angle();
-      const double v = c.follow_speed * std::clamp(std::cos(2 * psi), 0.3, 1.0);
-      const double e = bb_.filter.distance() - c.set_distance;
-      bb_.cmd.v = v;
-      bb_.cmd.w = bb_.pid.update(e, -v * std::sin(psi), bb_.dt);
-    } else {
-      // One whisker only (the wall's end or a start): bend towards the wall.
-      bb_.cmd.v = c.corner_speed;
-      bb_.cmd.w = bb_.left_front_touch() ? -0.3 : c.corner_turn;
-    }
+    bb_.tool = bb_.cfg.brush_sweep;
+    follow_command(bb_);
     return abba::CmStatus::Running;
   }
 
@@ -122,13 +139,17 @@ class FollowCm final : public abba::CompetenceModule {
 // towards the wall. It never dumps near a wall: blocked, or driven max_travel without open
 // floor, it turns on the spot and tries along the new line.
 // Announces "dump_start" when it begins and "pile" when it is done. An interrupted dump
-// (a FrontHit on the way out) resumes where it was.
+// (a FrontHit on the way out) resumes where it was. Begun within leg_distance of a leg felt
+// between Flo and the wall (a desk's), it first follows on until the legs are that far
+// behind. Still looking for open floor give_up_s
+// after it began, it gives up (the brush keeps its load) and restarts the Timer.
 class DumpCm final : public abba::CompetenceModule {
  public:
   DumpCm(Blackboard& bb, abba::FdId timer) : bb_(bb), timer_(timer) {}
   void activate(abba::CmContext&) override {
     if (phase_ == Phase::Idle) {
-      phase_ = Phase::TurnAway;
+      started_t_ = bb_.s.t;
+      phase_ = near_legs() ? Phase::Clear : Phase::TurnAway;
       turn_.start(bb_.s.theta);
       bb_.cmd.announcements.push_back({"dump_start", {}});
     } else if (phase_ == Phase::TurnAway || phase_ == Phase::TurnBack) {
@@ -141,6 +162,15 @@ class DumpCm final : public abba::CompetenceModule {
     switch (phase_) {
       case Phase::Idle:
         break;
+      case Phase::Clear:
+        // Legs along this wall (a desk over it, chairs before it): follow on, sweeping,
+        // until they are behind, so as not to drive out among them.
+        follow_command(bb_);
+        if (!near_legs() || s.t - started_t_ > c.clear_max_s) {
+          phase_ = Phase::TurnAway;
+          turn_.start(s.theta);
+        }
+        break;
       case Phase::TurnAway:
         turned_ = turn_.update(s.theta);
         bb_.cmd.w = -c.dump_turn_rate;
@@ -150,6 +180,15 @@ class DumpCm final : public abba::CompetenceModule {
         }
         break;
       case Phase::DriveOut: {
+        if (c.dump_give_up_s > 0 && s.t - started_t_ > c.dump_give_up_s) {
+          // No open floor within reach (a corridor): keep the load, sweep on, and try again
+          // where the next Timer period finds Flo.
+          ++bb_.dumps_given_up;
+          ctx.net.set_fd_value(timer_, 0.0);
+          phase_ = Phase::Idle;
+          turned_ = 0;
+          return abba::CmStatus::Finished;
+        }
         const double travelled = std::hypot(s.x - out_x_, s.y - out_y_);
         const double all = bb_.sonar_min(0.0, M_PI);
         const bool clear = travelled >= c.dump_min_travel && all >= c.dump_clearance;
@@ -199,13 +238,17 @@ class DumpCm final : public abba::CompetenceModule {
   }
 
  private:
-  enum class Phase { Idle, TurnAway, DriveOut, Dump, TurnBack };
+  bool near_legs() const {
+    const auto& g = bb_.guard;
+    return g.felt() && std::hypot(bb_.s.x - g.last_x(), bb_.s.y - g.last_y()) < bb_.cfg.dump_leg_distance;
+  }
+  enum class Phase { Idle, Clear, TurnAway, DriveOut, Dump, TurnBack };
   Blackboard& bb_;
   abba::FdId timer_;
   Phase phase_ = Phase::Idle;
   TurnMeter turn_;
   double turned_ = 0;
-  double out_x_ = 0, out_y_ = 0;
+  double out_x_ = 0, out_y_ = 0, started_t_ = 0;
   double pile_x_ = 0, pile_y_ = 0, pile_t_ = 0;
 };
 

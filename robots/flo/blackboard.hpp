@@ -7,17 +7,19 @@
 #include "robots/flo/pid.hpp"
 #include "robots/flo/sensors.hpp"
 #include "robots/flo/wall_filter.hpp"
+#include "robots/flo/wheel_guard.hpp"
 
 namespace flo {
 
 struct Blackboard {
-  explicit Blackboard(const FloConfig& c) : cfg(c), filter(c.filter), pid(c.pid) {}
+  explicit Blackboard(const FloConfig& c) : cfg(c), filter(c.filter), pid(c.pid), guard(c.guard) {}
   FloConfig cfg;
   Sensors s;
   double dt = 0.01;
   double v = 0, w = 0;            // body speed and turn rate from odometry
   WallFilter filter;
   Pid pid;
+  WheelGuard guard;               // the left wheel against what the left front whisker felt
   double last_wall_t = -1e9;      // last time a left whisker touched
   double last_estimate_t = -1e9;  // last time the filter held a wall
   double last_front_hit_t = -1e9; // last time FrontHit held
@@ -27,6 +29,7 @@ struct Blackboard {
   Command cmd;
   double tool = 0;                // the brush command, kept between ticks
   std::uint64_t dumps = 0;
+  std::uint64_t dumps_given_up = 0;  // no open floor found in time
 
   // The left whiskers' health (WhiskerMonitor): a stuck one is not used.
   double whisker_conf[2] = {1.0, 1.0};

@@ -77,6 +77,7 @@ Command Brain::step(const Sensors& s) {
     bb_.filter.reset();
   }
   if (bb_.filter.valid()) bb_.last_estimate_t = s.t;
+  bb_.guard.update(s.x, s.y, s.theta, bb_.filter.valid(), f, s.left_front.distance_m);
 
   // Landmarks.
   LandmarkDetector::Input in;
@@ -100,7 +101,29 @@ Command Brain::step(const Sensors& s) {
   }
   net_->tick();
   bb_.cmd.tool = bb_.tool;
+  // An open door's leaf or gap leads out of the room: leave it as an island, rather than
+  // follow it through the doorway (where the door may close behind Flo).
+  for (const auto& l : landmarks_)
+    if (bb_.cfg.leave_doors && l.kind == "door" && escape_ == Escape::None && (active() == "Follow" || active() == "ReverseTurn")) {
+      escape_ = Escape::Turn;
+      escape_turned_ = 0;
+      ++doors_left_;
+      turns_.clear();
+    }
   island(s);
+  // A new sonar reading (they come at a tenth of the control rate) feeds the wedge check.
+  const bool fresh = s.sonar_valid && s.sonar_range != last_sonar_;
+  if (fresh) last_sonar_ = s.sonar_range;
+  if (stuck_.update(s.t, s.x, s.y, s.theta, s.sonar_angle, fresh ? s.sonar_range : std::vector<double>{}, s.sonar_max) &&
+      s.t >= backout_until_) {
+    backout_until_ = s.t + bb_.cfg.backout_s;
+    ++wedged_;
+    stuck_.reset();
+  }
+  if (s.t < backout_until_) {
+    bb_.cmd.v = -bb_.cfg.backout_speed;
+    bb_.cmd.w = 0;
+  }
   halted_.clear();
   for (int i = 0; i < 2; ++i)
     if (!bb_.whisker_ok[i]) halted_ = std::string("whisker ") + (i == 0 ? "left_front" : "left_rear") + " stuck";
@@ -125,8 +148,8 @@ void Brain::island(const Sensors& s) {
   }
   if (escape_ == Escape::None) return;
   const bool front = s.whiskers_valid && std::max(s.front_left.deflection, s.front_right.deflection) > bb_.cfg.whisker_touch;
-  if (a != "Follow" && a != "ReverseTurn") {
-    escape_ = Escape::None;  // a dump, or the Stop reflex, has the robot now
+  if (!a.empty() && a != "Follow" && a != "ReverseTurn") {
+    escape_ = Escape::None;  // a dump, or the Stop reflex, has the robot now (not: a tick between two CMs)
     return;
   }
   if (escape_ == Escape::Turn) {

@@ -11,7 +11,9 @@
 // Islands: following walls with the wall on its left, Flo turns right (-2 pi) round the
 // room; having turned a full +2 pi left within island_travel it is circling furniture in the
 // middle of the room, whose "walls" hold none of the wall zone's litter. It then leaves it:
-// turns right by a quarter turn and drives straight off until something touches.
+// turns right by a quarter turn and drives straight off until something touches. A door
+// (its open leaf, or its gap) is left the same way: it leads out of the room.
+// Wedged (StuckMonitor: the wheels slip, the sonar sees no turn) Flo backs straight out.
 #include <deque>
 #include <memory>
 #include <string>
@@ -23,6 +25,7 @@
 #include "robots/flo/blackboard.hpp"
 #include "robots/flo/config.hpp"
 #include "robots/flo/landmarks.hpp"
+#include "robots/flo/stuck_monitor.hpp"
 #include "robots/flo/whisker_monitor.hpp"
 
 namespace flo {
@@ -59,10 +62,17 @@ class Brain {
   double odometer_ = 0, net_turn_ = 0;
   enum class Escape { None, Turn, Drive } escape_ = Escape::None;
   double escape_turned_ = 0, escape_from_ = 0;
-  std::uint64_t islands_ = 0;
+  std::uint64_t islands_ = 0, doors_left_ = 0, wedged_ = 0;
+  StuckMonitor stuck_;
+  double backout_until_ = -1;
+  std::vector<double> last_sonar_;
 
  public:
   std::uint64_t islands() const { return islands_; }
+  // Doors recognised and left (not followed through).
+  std::uint64_t doors_left() const { return doors_left_; }
+  // Times Flo found itself wedged and backed out.
+  std::uint64_t wedged() const { return wedged_; }
 
  private:
   bool first_ = true;

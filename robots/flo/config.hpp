@@ -7,6 +7,7 @@
 #include "robots/flo/landmarks.hpp"
 #include "robots/flo/pid.hpp"
 #include "robots/flo/wall_filter.hpp"
+#include "robots/flo/wheel_guard.hpp"
 
 namespace flo {
 
@@ -33,7 +34,10 @@ struct FloConfig {
   double dump_speed = 0.2;            // m/s driving out
   double dump_turn_rate = 1.0;        // rad/s
   double dump_min_travel = 0.55;      // m driven out before the clearance check
-  double dump_max_travel = 2.0;       // m: dump anyway after this far
+  double dump_max_travel = 2.0;       // m: without open floor by then, turn and try another line
+  double dump_leg_distance = 0.0;     // m: a dump begins this far from the last leg along the wall
+  double dump_give_up_s = 0.0;        // s: without open floor by then, give up until the next Timer (0: never)
+  double clear_max_s = 20.0;          // s: following on past legs before a dump at most
   double dump_clearance = 0.6;        // m: every sonar range must exceed this to dump
   double dump_front_block = 0.35;     // m: a front sonar below this turns instead of driving
   // ReverseTurn / Stop.
@@ -43,12 +47,17 @@ struct FloConfig {
   double corner_speed = 0.12;         // m/s round an outer corner
   double corner_turn = 0.7;           // rad/s round an outer corner (left)
   double corner_creep = 0.03;         // m/s while turning right at a front contact (inner corner)
+  bool leave_doors = false;           // a door recognised is left as an island, not gone through
   double island_travel = 10.0;        // m: a full left turn within this is circling an island
   double corner_hold_s = 0.6;         // s: go on turning right this long after the front is free
   double stop_reverse_speed = 0.06;   // m/s backing off a front hit
   double stop_turn = 0.9;             // rad/s right while backing off
   double front_sonar_hit = 0.12;      // m: a forward sonar closer than this is a hit too
+  double backout_s = 0.0;             // s backing straight out when wedged
+  double backout_speed = 0.1;         // m/s
   double hit_hold_s = 0.5;            // s: FrontHit stays true this long after the hit
+  // The left wheel kept clear of what the left front whisker feels (its mount from `filter`).
+  WheelGuardConfig guard;
   // Landmark detectors (the whisker mounts are taken from `filter`).
   LandmarkConfig landmarks;
 

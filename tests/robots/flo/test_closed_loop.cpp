@@ -142,3 +142,90 @@ TEST(FloClosedLoop, AStuckWhiskerIsNoticedAndFloStops) {
 }
 
 }  // namespace
+
+namespace {
+
+// A corridor 1.4 m wide has no open floor (every sonar clear by 0.6 m): the dump gives up
+// after dump.give_up_s, and Flo sweeps on with its load instead of searching for ever.
+TEST(FloClosedLoop, ADumpWithoutOpenFloorGivesUpAndFloSweepsOn) {
+  auto sc = cleaning::sim::parseScenario(R"(
+name: narrow
+floor: [0, 0, 6, 1.5]
+walls:
+  - {from: [0, 0], to: [6, 0]}
+  - {from: [6, 0], to: [6, 1.5]}
+  - {from: [6, 1.5], to: [0, 1.5]}
+  - {from: [0, 1.5], to: [0, 0]}
+litter: {wall_zone: 20, open_floor: 0}
+robots:
+  - {name: flo, kind: flo, pose: [3.0, 0.34, 0]}
+)",
+                                         "narrow");
+  auto cfg = flo::test::load_config();
+  cfg.dump_give_up_s = 40.0;
+  WorldLoop loop(std::move(sc), cfg);
+  auto& net = loop.brain().network();
+  double dump_at = -1, follow_after = -1;
+  for (int i = 0; i < 15000 && follow_after < 0; ++i) {
+    loop.tick();
+    const std::string a = loop.brain().active();
+    if (dump_at < 0 && a == "DumpLitter") dump_at = loop.world().time();
+    if (dump_at >= 0 && a == "Follow") follow_after = loop.world().time();
+  }
+  ASSERT_GT(dump_at, 0) << "the Timer never expired";
+  ASSERT_GT(follow_after, dump_at) << "still dumping at " << loop.world().time() << " s";
+  EXPECT_GT(follow_after - dump_at, 40.0 - 1.0);
+  EXPECT_EQ(loop.brain().blackboard().dumps, 0u);
+  EXPECT_EQ(loop.brain().blackboard().dumps_given_up, 1u);
+  EXPECT_TRUE(loop.world().piles().empty());
+  EXPECT_LT(net.confidence(net.fd_id("Timer")), 0.5);
+}
+
+}  // namespace
+
+namespace {
+
+// A door opening into the room, as the lab's: following the wall Flo meets the open leaf
+// at its hinge, follows it to its end and round it; there it knows the door and leaves it
+// instead of following the leaf's other side out through the doorway.
+TEST(FloClosedLoop, AnOpenDoorIsRecognisedAndNotGoneThrough) {
+  auto sc = cleaning::sim::parseScenario(R"(
+name: inward_door
+floor: [0, 0, 5, 5.6]
+walls:
+  - {from: [0, 0], to: [5, 0]}
+  - {from: [5, 0], to: [5, 4]}
+  - {from: [5, 4], to: [3.9, 4]}
+  - {from: [3.0, 4], to: [0, 4]}
+  - {from: [0, 4], to: [0, 0]}
+  - {from: [2.0, 4], to: [2.0, 5.5]}
+  - {from: [2.0, 5.5], to: [5, 5.5]}
+  - {from: [5, 5.5], to: [5, 4]}
+doors:
+  - name: out
+    hinge: [3.0, 4.0]
+    closed_heading_deg: 0
+    width: 0.9
+    swing_deg: -90
+    swing_time_s: 1
+    period_s: 1000
+    schedule:
+      - {t: 0, open: true}
+litter: {wall_zone: 20, open_floor: 0}
+robots:
+  - {name: flo, kind: flo, pose: [1.0, 3.66, 0]}
+)",
+                                         "inward_door");
+  auto cfg = flo::test::load_config();
+  cfg.leave_doors = true;
+  WorldLoop loop(std::move(sc), cfg);
+  double max_y = 0;
+  for (int i = 0; i < 6000; ++i) {
+    loop.tick();
+    max_y = std::max(max_y, loop.world().truth().robots[loop.robot()].pose.y);
+  }
+  EXPECT_GE(loop.brain().doors_left(), 1u);
+  EXPECT_LT(max_y, 3.9) << "Flo went through the doorway";
+}
+
+}  // namespace

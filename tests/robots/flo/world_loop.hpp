@@ -52,8 +52,10 @@ struct LoopStats {
 class WorldLoop {
  public:
   explicit WorldLoop(const std::string& scenario_rel) : WorldLoop(cleaning::sim::loadScenario(source(scenario_rel))) {}
-  explicit WorldLoop(cleaning::sim::Scenario sc)
-      : cfg_(load_config()),
+  explicit WorldLoop(cleaning::sim::Scenario sc) : WorldLoop(std::move(sc), load_config()) {}
+  // With a configuration of its own (a rule switched on or off).
+  WorldLoop(cleaning::sim::Scenario sc, FloConfig cfg)
+      : cfg_(std::move(cfg)),
         world_(std::move(sc)),
         brain_(cfg_, source("config/networks/flo.yaml")),
         robot_(world_.robotIndex("flo")),
