@@ -39,7 +39,7 @@ dump:
   max_travel_m: 2.0               # without open floor by then: turn and try another line
   leg_distance_m: 0.0             # begun nearer than this to a leg the wheel guard felt (a desk's: 1.6, longer than its leg spacing): follow on first (0: off)
   clear_max_s: 20.0               # following on past legs at most this long
-  give_up_s: 0.0                  # still none this long after the dump began (a corridor, try 40): keep the load, sweep on (0: never)
+  give_up_s: 40.0                 # still none this long after the dump began (a corridor): keep the load, sweep on (0: never)
   sonar_clearance_m: 0.6
   front_block_m: 0.35
 seek:
