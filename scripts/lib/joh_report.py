@@ -14,6 +14,9 @@ sim_metrics.json (paper section 2: Flo announces piles, Joh places and vacuums t
   against the truth at the frame's time (interpolated), median and 95th percentile; and
   flo_heading_error_deg, the server's heading of Flo against the truth.
 - bumps: presses of Joh's bumper (BUMP_JOH rising edges more than 1 s after the last press).
+- time_by_cm_s: where Joh's time goes, seconds per active CM (ABBA_STATE_JOH at 10 Hz, ""
+  when none); fd_true_fraction: the share of those states in which each FD was above 0.5
+  (e.g. how often LitterInView or FloInView held).
 """
 import bisect
 import json
@@ -68,11 +71,12 @@ def _joh_flo_range(config_dir):
 def analyse(out, build_dir):
     sys.path.insert(0, os.path.join(build_dir, "lcmtypes/python"))
     import lcm
-    from cleaning import (bump_t, flo_pose_t, odometry_t, radio_t, sim_litter_t,  # noqa: E402
-                          sim_truth_t)
+    from cleaning import (abba_state_t, bump_t, flo_pose_t, odometry_t, radio_t,  # noqa: E402
+                          sim_litter_t, sim_truth_t)
     truth = {"flo": [], "joh": []}
     flo_obs, estimates, litter = [], [], []
     announced, pressed, bumps, last_press = set(), False, 0, -1e18
+    states = []   # (utime, active CM, {fd: confidence})
     log = lcm.EventLog(os.path.join(out, "run.lcmlog"), "r")
     for ev in log:
         ch = ev.channel
@@ -99,6 +103,9 @@ def analyse(out, build_dir):
             if m.pressed:
                 last_press = m.utime
             pressed = m.pressed
+        elif ch == "ABBA_STATE_JOH":
+            m = abba_state_t.decode(ev.data)
+            states.append((m.utime, m.active, dict(zip(m.fd, m.confidence))))
         elif ch == "SIM_LITTER":
             m = sim_litter_t.decode(ev.data)
             litter.append((m.utime, m.x, m.y, m.state))
@@ -106,6 +113,14 @@ def analyse(out, build_dir):
     for v in truth.values():
         v.sort()
     res = {"piles_announced": len(announced), "piles_seen_made": len(estimates), "bumps": bumps}
+    # Each state holds until the next one.
+    states.sort(key=lambda s: s[0])
+    by_cm = {}
+    for (t0, a, _), (t1, _, _) in zip(states, states[1:]):
+        by_cm[a] = by_cm.get(a, 0.0) + (t1 - t0) * 1e-6
+    res["time_by_cm_s"] = {k: round(v, 1) for k, v in sorted(by_cm.items(), key=lambda kv: -kv[1])}
+    fds = states[0][2].keys() if states else []
+    res["fd_true_fraction"] = {f: round(sum(1 for s in states if s[2].get(f, 0) > 0.5) / len(states), 3) for f in fds}
 
     root = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
     max_range = _joh_flo_range(os.environ.get("CLEANING_CONFIG_DIR", os.path.join(root, "config")))

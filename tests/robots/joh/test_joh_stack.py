@@ -58,8 +58,11 @@ def test_joh_in_the_lab(tmp_path):
     print("robots.joh:", json.dumps({k: v for k, v in j.items() if k != "pile_position_error_m"}),
           "pile errors", j["pile_position_error_m"], "litter", report["litter"])
     for k in ("piles_announced", "piles_seen_made", "piles_vacuumed", "flo_pose_error_m", "pile_position_error_m",
-              "bumps"):
+              "bumps", "time_by_cm_s", "fd_true_fraction"):
         assert k in j, k
+    # Where Joh's time went: the active CM of every ABBA state, over the whole run.
+    assert abs(sum(j["time_by_cm_s"].values()) - 240) < 2, j["time_by_cm_s"]
+    assert 0 <= j["fd_true_fraction"]["LitterInView"] <= 1
     lit = report["litter"]
     assert lit["vacuumed_fraction"] == lit["vacuumed"] / lit["initial"]
     # Joh vacuums (in 4 minutes of the lab, alone with what Flo leaves and the open floor).
