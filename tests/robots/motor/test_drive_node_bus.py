@@ -6,6 +6,7 @@ import math
 import os
 import queue
 import signal
+import socket
 import struct
 import subprocess
 import threading
@@ -40,6 +41,16 @@ class Tap:
 
     def __init__(self):
         self.bus = can.Bus(**bus_config())
+        # A deep socket buffer: under user-mode Linux on a busy host this thread can be off
+        # the CPU for a while, and a frame the kernel drops is a wrong "last position".
+        s = socket.socket(fileno=os.dup(self.bus.fileno()))   # closing it closes the dup only
+        try:
+            s.setsockopt(socket.SOL_SOCKET, getattr(socket, "SO_RCVBUFFORCE", 33), 8 << 20)
+        except OSError:
+            s.setsockopt(socket.SOL_SOCKET, socket.SO_RCVBUF, 8 << 20)
+        finally:
+            s.close()
+        self.wall_minus_mono = time.time() - time.monotonic()
         self.frames = []  # (t, id, bytes)
         self.replies = queue.Queue()
         self.stop = False
@@ -51,7 +62,9 @@ class Tap:
             m = self.bus.recv(0.05)
             if m is None or m.is_error_frame:
                 continue
-            t = time.monotonic()
+            # The kernel's receive time (python-can gives it in wall-clock seconds), on the
+            # monotonic clock the harnesses print: not when this thread got round to it.
+            t = m.timestamp - self.wall_minus_mono if m.timestamp else time.monotonic()
             self.frames.append((t, m.arbitration_id, bytes(m.data)))
             if 0x581 <= m.arbitration_id <= 0x5FF:
                 self.replies.put((t, m.arbitration_id, bytes(m.data)))
@@ -168,10 +181,13 @@ def positions(tap, t0):
     caught up: TPDOs stop with the master's SYNC, so while they still come in, the tap (a
     python thread, slow under user-mode Linux) is working through its backlog."""
     end = time.monotonic() + 10
+    seen, steady_since = -1, time.monotonic()
     while time.monotonic() < end:
-        last = [f[0] for f in tap.since(t0) if f[1] in (0x281, 0x282)]
-        if last and time.monotonic() - last[-1] > 0.5:
-            break
+        n = len([f for f in tap.since(t0) if f[1] in (0x281, 0x282)])
+        if n != seen:
+            seen, steady_since = n, time.monotonic()
+        elif n and time.monotonic() - steady_since > 0.5:
+            break   # no TPDO taken for 0.5 s: the backlog is worked through
         time.sleep(0.1)
     return [struct.unpack("<i", tap.since(t0, 0x280 + n)[-1][2][:4])[0] for n in (1, 2)]
 
