@@ -1,6 +1,7 @@
 """canbus against can-utils on a real kernel CAN stack. CTest runs each test through
 scripts/vcan-run (vcan0 and vcan1 up; user-mode Linux when the host kernel has no CAN).
 """
+import re
 import socket
 from pathlib import Path
 
@@ -119,10 +120,15 @@ def test_canbus_stat_counts_a_paced_10000_frames_per_second(canbus):
     total = parse_stat_total(out)
     print(g.stderr.strip(), "|", out.splitlines()[-1])
     assert total["frames"] == 30000 and total["dropped"] == 0, total
-    # Never above the pace (stat's rate is not inflated); below it only when the host stalls
-    # the guest, which user-mode Linux on a busy 2-core host does by up to a fifth (seen:
-    # 8,020 frames/s once, 9,9xx on a quiet host). Every frame counted is the point.
-    assert 7000 <= total["rate"] <= 10500, total
+    # Every frame counted is the point; and stat's rate is the rate the frames really came at.
+    # The generator is never above its pace; below it when the host stalls the guest, which
+    # user-mode Linux on a busy 2-core host does a lot (seen: 9,9xx frames/s on a quiet host,
+    # 8,020 and 6,328 beside the mission tests), so stat is held to what gen achieved.
+    sent = re.search(r"sent (\d+) frames in ([\d.]+) s \((\d+) frames/s\)", g.stderr)
+    assert sent, g.stderr
+    gen_rate = float(sent.group(3))
+    assert gen_rate <= 10500, g.stderr
+    assert abs(total["rate"] - gen_rate) <= 0.05 * gen_rate, (total, g.stderr)
 
 
 def test_auto_uses_socketcan_when_vcan0_exists(canbus):
