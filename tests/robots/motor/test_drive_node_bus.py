@@ -334,12 +334,14 @@ def test_drive_node_killed_master_stops_reports_resumes(tap):
         t_kill = time.monotonic()
         drives.kill()
         i, lost = m.wait_for("lost at", 1.0)
+        # The tap dates frames by the kernel, but may not have taken the last ones yet: the
+        # drives are dead, so nothing newer than their last heartbeat can come meanwhile.
+        time.sleep(0.3)
         last_hb = max(f[0] for f in tap.since(t_kill - 1.0) if 0x701 <= f[1] <= 0x703)
         t_lost = float(field(lost, "mono"))
         assert t_lost - last_hb <= 2 * HEARTBEAT_S, (t_lost - last_hb, lost)
         assert "heartbeat" in lost or "silent" in lost, lost
         # Stopped: no non-zero wheel target on the bus after the master noticed.
-        time.sleep(0.3)
         for f in tap.since(t_lost + 0.005):
             if f[1] in (0x201, 0x202):
                 assert struct.unpack_from("<i", f[2], 2)[0] == 0, f
@@ -378,7 +380,8 @@ def test_bad_frames_rejected_counted_survived(tap):
         # Survived: still answering, still beating, still the same process.
         assert tap.upload(1, 0x1000) == ("value", 0x00020192)
         time.sleep(0.3)
-        assert len(tap.since(time.monotonic() - 0.25, 0x701)) >= 2
+        # Still beating (every 100 ms; the tap may not have taken the newest frames yet).
+        assert len(tap.since(time.monotonic() - 0.6, 0x701)) >= 3
         assert drives.p.poll() is None
         time.sleep(1.1)
         after = health()
