@@ -13,10 +13,7 @@ Brain::Brain(const JohConfig& cfg, const std::string& network_path)
   net_ = abba::io::load_network_file(network_path, registry_);
 }
 
-std::string Brain::active() const {
-  const abba::CmId a = net_->active();
-  return a == abba::kNone ? std::string() : net_->cm_name(a);
-}
+std::string Brain::active() const { return net_->active_name(); }
 
 Command Brain::step(const Sensors& s) {
   bb_.s = s;

@@ -365,7 +365,7 @@ void Network::snapshot(Snapshot& out) {
   out.tick = ticks_;
   out.step = steps_;
   out.theta = theta_;
-  out.active = active_ == kNone ? std::string() : cms_[active_].spec.name;
+  out.active = active_name();
   out.cm.clear();
   out.activation.clear();
   out.ready.clear();

@@ -112,6 +112,8 @@ class Network : private BuildContext {
   bool holds(const Literal& lit) const;
   bool ready(CmId cm);  // derives links first if needed
   CmId active() const { return active_; }
+  // The active CM's name, "" when none is active.
+  std::string active_name() const { return active_ == kNone ? std::string() : cm_name(active_); }
   double theta() const { return theta_; }
   std::uint64_t ticks() const { return ticks_; }  // ticks started (step 1 reached)
   // Index of the tick in progress (0 for the first), or of the last one between ticks.
