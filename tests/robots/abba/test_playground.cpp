@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include <unistd.h>
+
 namespace {
 
 const std::string kBin = std::string(CLEANING_BINARY_DIR) + "/bin/abba";
@@ -21,9 +23,12 @@ struct CmdResult {
   std::string out;
 };
 
+// ctest runs each test of this file as its own process, in parallel: every call captures
+// into a file of its own (pid and call count) so one test never reads another's output.
 CmdResult run(const std::string& args) {
+  static int calls = 0;
   std::system(("mkdir -p " + kTmp).c_str());
-  const std::string out = kTmp + "/stdout.txt";
+  const std::string out = kTmp + "/stdout." + std::to_string(::getpid()) + "." + std::to_string(++calls) + ".txt";
   const int rc = std::system((kBin + " " + args + " > " + out + " 2>&1").c_str());
   std::ifstream in(out);
   std::stringstream ss;
