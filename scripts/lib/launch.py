@@ -35,6 +35,8 @@ def parse_args(argv):
     p.add_argument("--max-restarts", type=int, default=3, help="restarts of a process that dies")
     p.add_argument("--stop-grace", type=float, default=2.0, help="seconds between SIGINT and SIGKILL")
     p.add_argument("--quiet", action="store_true", help="no progress line")
+    p.add_argument("--set", action="append", default=[], metavar="PROCESS:KEY=VALUE",
+                   help="override a parameter of one process, e.g. flo:wheels.guard=true (repeatable)")
     a = p.parse_args(argv)
     a.robots = [r for r in a.robots.split(",") if r]
     for r in a.robots:
@@ -44,6 +46,12 @@ def parse_args(argv):
         p.error("--robots: name at least one robot")
     if a.rtf is not None and a.rtf < 0:
         p.error("--rtf must be positive (or 0 for unpaced)")
+    a.sets = {}
+    for s in a.set:
+        name, sep, assignment = s.partition(":")
+        if not sep or "=" not in assignment or not assignment.split("=", 1)[0]:
+            p.error(f"--set {s}: expected PROCESS:KEY=VALUE (e.g. flo:wheels.guard=true)")
+        a.sets.setdefault(name, []).append(assignment)
     if not os.path.exists(a.scenario):
         p.error(f"--scenario {a.scenario}: no such file")
     if ":" not in a.lcm_url or "ttl=0" not in a.lcm_url and "ttl=1" not in a.lcm_url:
@@ -189,7 +197,8 @@ def main(argv):
     procs = []
 
     def add(name, exe, extra, participant=True):
-        argv = [os.path.join(bindir, exe), "--name", name] + common + (clock if participant else []) + extra
+        sets = [x for kv in a.sets.get(name, []) for x in ("--set", kv)]
+        argv = [os.path.join(bindir, exe), "--name", name] + common + (clock if participant else []) + extra + sets
         procs.append(Proc(name, argv, logs, participant))
 
     for r in a.robots:
@@ -208,7 +217,12 @@ def main(argv):
         "--robots", ",".join(a.robots), "--map", os.path.join(out, "map.png"),
         "--metrics-out", os.path.join(out, "sim_metrics.json")]
     sim_argv += (["--lockstep", "--participants", ",".join(participants)] if lockstep else ["--rtf", str(rtf)])
+    sim_argv += [x for kv in a.sets.get("sim", []) for x in ("--set", kv)]
     sim = Proc("sim", sim_argv, logs, False)
+    known = [p.name for p in procs] + ["sim"]
+    for name in a.sets:
+        if name not in known:
+            sys.exit(f"scripts/launch: --set {name}:...: no process '{name}' in this run (processes: {', '.join(known)})")
 
     for p in procs + [sim, Proc("recorder", [os.path.join(bindir, "lcm_recorder")], logs, False)]:
         if not os.access(p.argv[0], os.X_OK):

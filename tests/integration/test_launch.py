@@ -233,6 +233,20 @@ def test_bad_arguments_are_named(tmp_path):
     assert r.returncode == 2
 
 
+def test_set_overrides_reach_the_named_process_and_bad_ones_are_named(tmp_path):
+    r = subprocess.run(LAUNCH + ["--set", "wheels.guard=true"], capture_output=True, text=True)
+    assert r.returncode == 2 and "--set wheels.guard=true: expected PROCESS:KEY=VALUE" in r.stderr
+    r = subprocess.run(LAUNCH + ["--out", str(tmp_path / "bob"), "--robots", "flo", "--set", "joh:x=1"],
+                       capture_output=True, text=True)
+    assert r.returncode == 1 and "no process 'joh' in this run" in r.stderr
+    # A misspelt key reaches flo, which refuses it by name: the override was passed on.
+    r = subprocess.run(LAUNCH + ["--out", str(tmp_path / "run"), "--lockstep", "--duration", "20",
+                                 "--set", "flo:wheels.gaurd=true"], capture_output=True, text=True, timeout=120)
+    assert r.returncode == 1
+    assert "flo refused its configuration" in r.stdout
+    assert "--set wheels.gaurd=true: unknown key 'wheels.gaurd'" in r.stdout
+
+
 def test_a_configuration_error_stops_the_run_at_once_and_is_named(tmp_path):
     import shutil
     conf = tmp_path / "config"
