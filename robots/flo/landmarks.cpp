@@ -29,7 +29,10 @@ std::vector<Landmark> LandmarkDetector::update(const Input& in) {
   last_x_ = in.x, last_y_ = in.y;
   std::vector<Landmark> out;
   std::erase_if(inner_ahead_, [&](const Touch& t) { return s_ - t.s > 3.0; });
+  std::erase_if(outer_recent_, [&](const Touch& t) { return s_ - t.s > 3.0; });
+  if (side_ && s_ - side_->end_s > 1.0) side_.reset();
   wall_update(in, out);
+  arc_update(in, out);
   pole_update(in, in.filter_valid, out);
   return out;
 }
@@ -42,6 +45,12 @@ void LandmarkDetector::wall_update(const Input& in, std::vector<Landmark>& out) 
   // A line followed less than min_line is no wall to judge by (a touch on the way round
   // a corner): the last established one stays the reference.
   auto end_line = [&](bool front) {
+    // Lost without a front contact: the end of a surface wider than a leg (a pole's
+    // contacts spread less) may be an outer corner (arc_update).
+    if (!front && cur_->contact) {
+      const double dx = cur_->lx - cur_->cx0, dy = cur_->ly - cur_->cy0;
+      if (std::hypot(dx, dy) >= cfg_.pole_span) arc_ = Arc{cur_->lx, cur_->ly, std::atan2(dy, dx), in.theta, s_};
+    }
     if (cur_->hi - cur_->lo >= cfg_.min_line) {
       prev_ = cur_;
       front_seen_ = prev_->front_ended || front;
@@ -53,6 +62,7 @@ void LandmarkDetector::wall_update(const Input& in, std::vector<Landmark>& out) 
   // Both front whiskers on a surface across the wall just followed: the corner ahead is
   // where the two lines meet (reported once; the turn round it then reports nothing new).
   const Line* ref = cur_ && cur_->hi - cur_->lo >= cfg_.min_line ? &*cur_
+                    : side_                                      ? &*side_
                     : prev_ && s_ - prev_->end_s < 0.5         ? &*prev_
                                                                 : nullptr;
   if (in.fl_touch && in.fr_touch && ref) {
@@ -63,6 +73,7 @@ void LandmarkDetector::wall_update(const Input& in, std::vector<Landmark>& out) 
       if (auto m = meet(ref->fx, ref->fy, ref->alpha, bx, by, ahead); m && !inner_seen(m->first, m->second)) {
         out.push_back({"inner_corner", 0.9, m->first, m->second, ref->alpha});
         inner_ahead_.push_back({m->first, m->second, s_, 0});
+        side_.reset();
       }
   }
   if (!in.filter_valid) {
@@ -99,10 +110,15 @@ void LandmarkDetector::wall_update(const Input& in, std::vector<Landmark>& out) 
           inner_ = Corner{m->first, m->second, p.alpha, s_};
         }
       } else if (std::abs(turn - M_PI / 2) < tol && gap <= cfg_.corner_window + 1.0) {
-        if (auto m = meet(p.fx, p.fy, p.alpha, fx, fy, alpha))
+        if (auto m = meet(p.fx, p.fy, p.alpha, fx, fy, alpha); m && !outer_seen(m->first, m->second)) {
           out.push_back({"outer_corner", front_seen_ ? 0.6 : 0.9, m->first, m->second, alpha});
+          outer_recent_.push_back({m->first, m->second, s_, 0});
+        }
       } else if (std::abs(std::abs(turn) - M_PI) < tol && gap <= cfg_.corner_window + 1.0) {
-        out.push_back({"outer_corner", 0.7, p.lx, p.ly, p.alpha});
+        if (!outer_seen(p.lx, p.ly)) {
+          out.push_back({"outer_corner", 0.7, p.lx, p.ly, p.alpha});
+          outer_recent_.push_back({p.lx, p.ly, s_, 0});
+        }
         // A thin end a door's width from an inner corner: an open door's leaf; the gap it
         // opened lies along the wall before the corner.
         if (inner_ && s_ - inner_->s < 2 * cfg_.door_gap_max + cfg_.corner_window) {
@@ -127,13 +143,49 @@ void LandmarkDetector::wall_update(const Input& in, std::vector<Landmark>& out) 
     const double expected = (in.d - mx * std::sin(in.psi) - cfg_.mount_y * std::cos(in.psi)) / std::cos(in.psi);
     return std::abs(dist - expected) < cfg_.pole_nearer;
   };
+  bool touched = true;
   if (in.front_touch && on_wall(cfg_.front_x, in.front_m)) std::tie(l.lx, l.ly) = contact(cfg_.front_x, in.front_m);
   else if (in.rear_touch && on_wall(cfg_.rear_x, in.rear_m)) std::tie(l.lx, l.ly) = contact(cfg_.rear_x, in.rear_m);
+  else touched = false;
+  if (touched && !l.contact) {
+    l.contact = true;
+    l.cx0 = l.lx, l.cy0 = l.ly;
+  }
   if (in.front_contact) l.front_ended = true;
   if (!l.reported && l.hi - l.lo >= cfg_.wall_length) {
     l.reported = true;
     out.push_back({"wall", 0.9, fx, fy, alpha});
   }
+}
+
+void LandmarkDetector::arc_update(const Input& in, std::vector<Landmark>& out) {
+  if (!arc_) return;
+  if (in.front_contact || s_ - arc_->s > cfg_.corner_window) {
+    arc_.reset();  // into something ahead (an inner corner's business), or too far round
+    return;
+  }
+  // Round a corner Flo only turns left; a right turn is a dump leaving the wall, or a
+  // reverse turn, which end somewhere else.
+  const double turn = wrap(in.theta - arc_->theta);
+  if (turn < -0.35) {
+    arc_.reset();
+    return;
+  }
+  if (!in.front_touch || in.filter_valid) return;
+  // The first touch after the surface was lost: a left turn of about 90 deg since.
+  if (std::abs(turn - M_PI / 2) < cfg_.angle_tol * 1.6 && !outer_seen(arc_->x, arc_->y)) {
+    out.push_back({"outer_corner", 0.8, arc_->x, arc_->y, arc_->dir + M_PI / 2});
+    outer_recent_.push_back({arc_->x, arc_->y, s_, 0});
+    side_ = Line{};
+    side_->fx = arc_->x, side_->fy = arc_->y, side_->alpha = wrap(arc_->dir + M_PI / 2), side_->end_s = s_;
+  }
+  arc_.reset();
+}
+
+bool LandmarkDetector::outer_seen(double x, double y) const {
+  for (const auto& t : outer_recent_)
+    if (std::hypot(t.x - x, t.y - y) < 0.4) return true;
+  return false;
 }
 
 bool LandmarkDetector::inner_seen(double x, double y) const {

@@ -74,6 +74,8 @@ class LandmarkDetector {
     bool front_ended = false;          // a front contact came while following it
     bool reported = false;             // "wall" already reported
     double x0 = 0, y0 = 0, lo = 0, hi = 0;  // first foot point; the span followed along the line
+    bool contact = false;              // (cx0, cy0): its first contact point
+    double cx0 = 0, cy0 = 0;
   };
   void pole_update(const Input& in, bool wall, std::vector<Landmark>& out);
   void wall_update(const Input& in, std::vector<Landmark>& out);
@@ -110,6 +112,19 @@ class LandmarkDetector {
   // that the turn that follows does not report the same corner again.
   std::vector<Touch> inner_ahead_;
   bool inner_seen(double x, double y) const;
+  // A surface lost without a front contact (its end: lx, ly), with Flo's heading then. If
+  // the left front whisker next touches after a left turn of about 90 deg, the end was an
+  // outer corner, however short the surface or the next one (a cabinet's 0.45 m side is
+  // less than the filter needs to hold a line): the new side then runs from the corner at
+  // right angles to the old, the reference for the inner corner at its far end.
+  struct Arc {
+    double x, y, dir, theta, s;  // the end, the surface's direction (from its contacts), heading, odometer
+  };
+  std::optional<Arc> arc_;
+  std::optional<Line> side_;      // the side after an arc corner, while it is near
+  std::vector<Touch> outer_recent_;  // outer corners reported (not again within 0.4 m)
+  bool outer_seen(double x, double y) const;
+  void arc_update(const Input& in, std::vector<Landmark>& out);
   bool off_walls(double x, double y) const;
   void report_pole(double x, double y, double confidence, std::vector<Landmark>& out);
 };

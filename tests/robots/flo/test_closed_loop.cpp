@@ -229,3 +229,43 @@ robots:
 }
 
 }  // namespace
+
+namespace {
+
+// Cabinets as the lab's: 5.5 cm off the wall, with sides of 0.45 m between the wall and
+// their front. Following round one, Flo passes an inner corner (wall to side), an outer
+// corner (side to front), another outer corner and, after a side shorter than Flo is long,
+// the inner corner where that side meets the wall again: all four are reported.
+TEST(FloClosedLoop, TheCornersOfACabinetAgainstTheWallAreReported) {
+  auto sc = cleaning::sim::parseScenario(R"(
+name: cabinets
+floor: [0, 0, 4, 5]
+walls:
+  - {from: [0, 0], to: [4, 0]}
+  - {from: [4, 0], to: [4, 5]}
+  - {from: [4, 5], to: [0, 5]}
+  - {from: [0, 5], to: [0, 0]}
+cabinets:
+  - {center: [2.0, 0.28], size: [0.8, 0.45]}
+  - {center: [0.28, 3.0], size: [0.45, 1.0]}
+litter: {wall_zone: 20, open_floor: 0}
+robots:
+  - {name: flo, kind: flo, pose: [3.71, 1.5, -90]}
+)",
+                                         "cabinets");
+  WorldLoop loop(std::move(sc));
+  loop.run(150.0);
+  report("cabinets", loop);
+  int corners_passed = 0, corners_reported = 0;
+  for (const auto& l : loop.meter().truth())
+    if (l.passed && (l.kind == "inner_corner" || l.kind == "outer_corner")) {
+      ++corners_passed;
+      corners_reported += l.reported;
+    }
+  ASSERT_GE(corners_passed, 8);
+  EXPECT_GE(corners_reported, 0.9 * corners_passed);
+  const auto ms = loop.meter().summary();
+  EXPECT_GE(ms.all.real, 0.9 * ms.all.reported);
+}
+
+}  // namespace

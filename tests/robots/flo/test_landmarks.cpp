@@ -92,6 +92,51 @@ TEST(Landmarks, LosingTheWallAndALeftTurnOntoTheNextIsAnOuterCorner) {
   EXPECT_NEAR(c->y, 1.0, 1e-6);
 }
 
+// A cabinet's side of 0.45 m: Flo arcs left round the end of the wall y = 1 at (2, 1) and
+// its left front whisker touches the side x = 2 again before the filter holds a line there.
+void arc_round_the_end(Track& r, double x, double y, double turn_first) {
+  r.lost(x + 0.1, y + 0.05, turn_first, false, 5);  // the wall lost, no front contact
+  for (int i = 1; i <= 40; ++i) {                 // arcing left to about +80 deg
+    LandmarkDetector::Input in;
+    const double th = 1.4 * i / 40;
+    in.x = x + 0.1 + 0.2 * std::sin(th), in.y = y + 0.05 + 0.2 * (1 - std::cos(th)), in.theta = th;
+    in.front_touch = i == 40;
+    in.front_m = 0.1;
+    r.step(in);
+  }
+}
+
+TEST(Landmarks, AWallLostAndTouchedAgainAfterALeftTurnOfNinetyDegreesIsAnOuterCornerAtItsEnd) {
+  Track r;
+  double x = 0.5, y = 0.71;
+  r.follow(x, y, 0.0, 1.3);  // ends at x = 1.8: the last contacts at about x = 1.92
+  arc_round_the_end(r, x, y, 0.1);
+  ASSERT_EQ(r.count("outer_corner"), 1);
+  const auto* c = r.first("outer_corner");
+  EXPECT_NEAR(c->y, 1.0, 0.01);
+  EXPECT_NEAR(c->x, 1.8 + 0.12, 0.02);  // the left front whisker's last contact
+  EXPECT_NEAR(c->heading, M_PI / 2, 0.05);
+}
+
+TEST(Landmarks, ATurnRightAfterTheWallIsLostIsNoCorner) {
+  // A dump turns away (right) from the wall, then back: the touch that ends it is no corner.
+  Track r;
+  double x = 0.5, y = 0.71;
+  r.follow(x, y, 0.0, 1.3);
+  r.lost(x, y - 0.02, 0.0, false, 1);  // the wall lost heading along it
+  arc_round_the_end(r, x, y, -1.2);    // turned right, then left to +80 deg
+  EXPECT_EQ(r.count("outer_corner"), 0);
+}
+
+TEST(Landmarks, APoleLostAndTouchedAgainIsNoOuterCorner) {
+  // Contacts spread over less than a leg's width: a pole's, not a surface's end.
+  Track r;
+  double x = 0.5, y = 0.71;
+  r.follow(x, y, 0.0, 0.06);
+  arc_round_the_end(r, x, y, 0.1);
+  EXPECT_EQ(r.count("outer_corner"), 0);
+}
+
 TEST(Landmarks, ALegBetweenTheWhiskerAndTheWallIsAPole) {
   // A desk leg 5 cm in front of the wall y = 1 (its surface at y = 0.95) at x = 1.0:
   // the front whisker (at x + 0.12) reads 0.06 m instead of 0.11 over 4 cm.
