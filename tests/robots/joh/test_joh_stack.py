@@ -138,11 +138,42 @@ def children(pid):
     return out
 
 
+class SimClock:
+    """The sim's time as it runs (SIM_CLOCK on the run's LCM), to wait for sim seconds
+    rather than wall seconds: on a busy machine a lockstep run makes few sim seconds in a
+    wall second."""
+
+    def __init__(self):
+        import threading
+        import lcm
+        self.cleaning = lcmlog.import_types(BUILD)
+        self.t = 0.0
+        self.lc = lcm.LCM("udpm://239.255.76.67:7667?ttl=0")
+        self.lc.subscribe("SIM_CLOCK", self._on)
+        self.stop = False
+        self.thread = threading.Thread(target=self._run, daemon=True)
+        self.thread.start()
+
+    def _on(self, _ch, data):
+        self.t = self.cleaning.sim_clock_t.decode(data).sim_utime * 1e-6
+
+    def _run(self):
+        while not self.stop:
+            self.lc.handle_timeout(100)
+
+    def wait_for(self, t, timeout):
+        deadline = time.monotonic() + timeout
+        while self.t < t and time.monotonic() < deadline:
+            time.sleep(0.1)
+        return self.t
+
+
 def test_vision_server_killed_and_restarted(tmp_path):
     out = str(tmp_path / "run")
     launcher = subprocess.Popen(launch_cmd(out, 150, ["--max-restarts", "0"]), cwd=ROOT, stdout=subprocess.PIPE,
                                 stderr=subprocess.STDOUT, text=True)
     vision, restarted = None, None
+    clock = SimClock()
     try:
         # The vision server this launcher started (its own child, by its executable).
         deadline = time.monotonic() + 30
@@ -163,11 +194,14 @@ def test_vision_server_killed_and_restarted(tmp_path):
         while time.monotonic() < deadline and "'vision_server' has not acknowledged" not in open(
                 os.path.join(out, "logs", "sim.log")).read():
             time.sleep(0.2)
-        time.sleep(3)
+        # Some sim seconds without vision (at least 15: the FDs' confidence falls, sonar drives).
+        dropped = clock.t
+        clock.wait_for(dropped + 15, timeout=120)
         restarted = subprocess.Popen(argv, cwd=ROOT, stdout=open(os.path.join(out, "logs", "vision_server.restarted.log"), "wb"),
                                      stderr=subprocess.STDOUT)
         text, _ = launcher.communicate(timeout=600)
     finally:
+        clock.stop = True
         if launcher.poll() is None:   # stop the set cleanly (the launcher stops its processes)
             launcher.send_signal(signal.SIGINT)
             try:
