@@ -170,6 +170,11 @@ void Bridge::publish_sensors(int r, int64_t t, int64_t dt) {
 
 void Bridge::tick(int64_t tick, int64_t t, int64_t dt) {
   if (tick > 0) world_.advance(static_cast<double>(dt) * 1e-6);
+  for (const auto& u = world_.upsets(); upsets_logged_ < u.size(); ++upsets_logged_) {
+    const auto& e = u[upsets_logged_];
+    spdlog::error("physics upset: {} {} at t={:.3f} s, ({:.3f}, {:.3f}), {:.2f} m/s, tilted {:.0f} deg", e.robot, e.what,
+                  e.t, e.pose.x, e.pose.y, e.speed_m_s, e.tilt_rad * 180 / M_PI);
+  }
   for (int r = 0; r < world_.robotCount(); ++r) {
     const auto k = static_cast<size_t>(r);
     if (last_command_t_[k] >= 0 && !drive_stopped_[k] && world_.time() - last_command_t_[k] > rates_.drive_timeout_s) {
@@ -240,7 +245,16 @@ std::string Bridge::metrics_json() const {
                  {"vacuumed", l.vacuumed},   {"wall_zone_initial", l.wall_zone_initial},
                  {"wall_zone_on_floor", l.wall_zone_on_floor}};
   for (const auto& r : mt.robots)
-    j["robots"][r.name] = {{"distance_m", r.distance_m}, {"collisions", r.collisions}, {"coverage_m2", r.coverage_m2}};
+    j["robots"][r.name] = {{"distance_m", r.distance_m}, {"collisions", r.collisions}, {"coverage_m2", r.coverage_m2},
+                           {"upsets", r.upsets}, {"max_speed_m_s", r.max_speed_m_s}};
+  nlohmann::json upsets = nlohmann::json::array();  // physics defects, each named (World::upsets)
+  for (const auto& e : world_.upsets())
+    upsets.push_back({{"t", e.t}, {"robot", e.robot}, {"what", e.what}, {"x", e.pose.x}, {"y", e.pose.y},
+                      {"speed_m_s", e.speed_m_s}, {"tilt_deg", e.tilt_rad * 180 / M_PI}});
+  j["upsets"] = upsets;
+  const auto tr = world_.truth();  // how long people and doors stood aside for the robots
+  for (const auto& p : tr.people) j["actors"][p.name] = {{"gave_way_s", p.gave_way_s}};
+  for (const auto& d : tr.doors) j["actors"][d.name] = {{"gave_way_s", d.gave_way_s}};
   nlohmann::json piles = nlohmann::json::array();
   for (const auto& p : world_.piles())
     piles.push_back({{"x", p.x}, {"y", p.y}, {"count", p.size}, {"t", p.t},

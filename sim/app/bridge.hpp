@@ -48,6 +48,7 @@ class Bridge {
   int64_t frames_ = 0, commands_ = 0, last_frame_ = -1;
   std::vector<double> last_command_t_;  // sim time of each robot's last DRIVE_CMD (-1: none yet)
   std::vector<bool> drive_stopped_;
+  size_t upsets_logged_ = 0;  // World::upsets() already named in the log
   std::unique_ptr<cleaning::sim::FloMeter> flo_meter_;  // LANDMARK_FLO and wall following vs truth
 };
 

@@ -12,8 +12,10 @@ cleaning_library(sim_world
     floor_plan.cpp
     robot_body.cpp
     actors.cpp
+    give_way.cpp
     litter.cpp
     world.cpp
+    world_actors.cpp
     world_sensors.cpp
     world_camera.cpp
     map_render.cpp

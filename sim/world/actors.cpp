@@ -69,13 +69,15 @@ double doorOpenAt(const DoorSpec& d, double t) {
 }
 
 ActorState doorLeafAt(const DoorSpec& d, double t) {
-  const double f = doorOpenAt(d, t);
+  // Angular velocity from a short finite difference of the schedule.
+  const double dt = 1e-3;
+  return doorLeafFor(d, doorOpenAt(d, t), doorOpenAt(d, t + dt), dt);
+}
+
+ActorState doorLeafFor(const DoorSpec& d, double f, double f2, double dt) {
   const double angle = d.closed_heading + d.swing * f;
   ActorState st;
   st.pose = {d.hinge.x + std::cos(angle) * d.width / 2, d.hinge.y + std::sin(angle) * d.width / 2, angle};
-  // Angular velocity from a short finite difference of the schedule.
-  const double dt = 1e-3;
-  const double f2 = doorOpenAt(d, t + dt);
   st.omega = d.swing * (f2 - f) / dt;
   const double a2 = d.closed_heading + d.swing * f2;
   st.vx = (std::cos(a2) - std::cos(angle)) * d.width / 2 / dt;

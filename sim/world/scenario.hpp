@@ -151,6 +151,13 @@ struct PhysicsSpec {
   int iterations = 20;
   double wheel_friction = 0.9, wheel_slip = 0.0005, body_friction = 0.3;
   double tool_period_s = 0.01;  // brush, vacuum and metrics update period
+  // Contacts pull penetrating bodies apart at erp*depth/dt, unbounded in ODE by default:
+  // 5 cm of penetration (a robot squeezed by a kinematic door) is 15 m/s. Capped well
+  // above what resting and rolling contacts need (a mm of depth is 0.3 m/s); 0: no cap.
+  double max_correcting_vel = 0.5;
+  // People and doors stop for a robot in their way (give_way.hpp); false: they walk and
+  // swing on regardless, as before 2026-12 (for comparing runs).
+  bool give_way = true;
 };
 
 // An injected sensor fault. `stuck`: from at_s (until until_s) the whisker reads what it

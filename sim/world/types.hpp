@@ -60,11 +60,13 @@ struct RobotTruth {
 struct PersonTruth {
   std::string name;
   Pose2 pose;
+  double gave_way_s = 0;  // time so far it stood waiting for a robot in its way
 };
 
 struct DoorTruth {
   std::string name;
-  double open = 0;  // 0 closed .. 1 open
+  double open = 0;        // 0 closed .. 1 open
+  double gave_way_s = 0;  // time so far it stood still for a robot in its swing
 };
 
 struct Truth {
@@ -86,6 +88,18 @@ struct RobotMetrics {
   double distance_m = 0;
   int collisions = 0;
   double coverage_m2 = 0;
+  int upsets = 0;             // UpsetEvents: should stay 0
+  double max_speed_m_s = 0;   // the chassis' fastest over the floor, any cause
+};
+
+// A robot thrown (faster over the floor than anything in the lab can drive or push it)
+// or tipped over (its top more than 30 degrees from up). Neither should happen: each is a
+// physics defect to look into, so the world names it rather than let it pass as a stall.
+struct UpsetEvent {
+  double t = 0;
+  std::string robot, what;  // what: "thrown" or "tipped"
+  Pose2 pose;
+  double speed_m_s = 0, tilt_rad = 0;
 };
 
 struct Metrics {

@@ -1,5 +1,6 @@
 #include "sim/world/world.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstdarg>
@@ -42,12 +43,6 @@ void ensureOde() {
 }
 
 void nearTrampoline(void* data, dGeomID a, dGeomID b) { static_cast<World::Impl*>(data)->nearCallback(a, b); }
-
-void setYaw(dBodyID b, double yaw) {
-  dMatrix3 R;
-  dRFromAxisAndAngle(R, 0, 0, 1, yaw);
-  dBodySetRotation(b, R);
-}
 
 // Robots must start on free floor, clear of obstacles and of each other.
 void checkPlacement(const Scenario& s, const FloorPlan& plan) {
@@ -99,6 +94,8 @@ World::Impl::Impl(Scenario s) : scenario(std::move(s)), sensor_rng(scenario.seed
   dWorldSetCFM(world, 1e-5);
   dWorldSetQuickStepNumIterations(world, scenario.physics.iterations);
   dWorldSetContactSurfaceLayer(world, 0.0001);  // more would shrink the wheels' rolling radius
+  if (scenario.physics.max_correcting_vel > 0)  // scenario.hpp says why
+    dWorldSetContactMaxCorrectingVel(world, scenario.physics.max_correcting_vel);
   dWorldSetAutoDisableFlag(world, 0);
   space = dSimpleSpaceCreate(nullptr);
   {
@@ -129,7 +126,7 @@ World::Impl::Impl(Scenario s) : scenario(std::move(s)), sensor_rng(scenario.seed
     fault_robot.push_back(ri);
   }
   frozen.resize(scenario.faults.size());
-  placeActors(0.0);
+  placeActors(false);
   for (auto& r : robots) {
     const int cols = static_cast<int>(std::ceil((scenario.xmax - scenario.xmin) / kCoverageCell));
     const int rows = static_cast<int>(std::ceil((scenario.ymax - scenario.ymin) / kCoverageCell));
@@ -169,48 +166,6 @@ void World::Impl::buildStatic() {
     dGeomSetData(g, tag({GeomTag::Static}));
     dGeomSetCategoryBits(g, kCatStatic);
     dGeomSetCollideBits(g, kCatRobot);
-  }
-}
-
-void World::Impl::buildActors() {
-  for (const auto& p : scenario.people) {
-    Actor a;
-    a.body = dBodyCreate(world);
-    dBodySetKinematic(a.body);
-    a.geom = dCreateCylinder(space, p.radius, p.height);
-    dGeomSetBody(a.geom, a.body);
-    dGeomSetData(a.geom, tag({GeomTag::Person}));
-    dGeomSetCategoryBits(a.geom, kCatActor);
-    dGeomSetCollideBits(a.geom, kCatRobot);
-    people.push_back(a);
-  }
-  for (const auto& d : scenario.doors) {
-    Actor a;
-    a.body = dBodyCreate(world);
-    dBodySetKinematic(a.body);
-    a.geom = dCreateBox(space, d.width, d.thickness, d.height);
-    dGeomSetBody(a.geom, a.body);
-    dGeomSetData(a.geom, tag({GeomTag::Door}));
-    dGeomSetCategoryBits(a.geom, kCatActor);
-    dGeomSetCollideBits(a.geom, kCatRobot);
-    doors.push_back(a);
-  }
-}
-
-void World::Impl::placeActors(double t) {
-  for (size_t i = 0; i < people.size(); ++i) {
-    const auto st = personAt(scenario.people[i], t);
-    dBodySetPosition(people[i].body, st.pose.x, st.pose.y, scenario.people[i].height / 2);
-    setYaw(people[i].body, st.pose.theta);
-    dBodySetLinearVel(people[i].body, st.vx, st.vy, 0);
-    dBodySetAngularVel(people[i].body, 0, 0, 0);
-  }
-  for (size_t i = 0; i < doors.size(); ++i) {
-    const auto st = doorLeafAt(scenario.doors[i], t);
-    dBodySetPosition(doors[i].body, st.pose.x, st.pose.y, scenario.doors[i].height / 2);
-    setYaw(doors[i].body, st.pose.theta);
-    dBodySetLinearVel(doors[i].body, st.vx, st.vy, 0);
-    dBodySetAngularVel(doors[i].body, 0, 0, st.omega);
   }
 }
 
@@ -340,8 +295,7 @@ World::~World() = default;
 void World::step() {
   ensureOde();
   Impl& m = *impl_;
-  const double t = static_cast<double>(m.steps) * m.dt;
-  m.placeActors(t);
+  m.placeActors(true);
   for (auto& r : m.robots) {
     for (int s = 0; s < 2; ++s) {
       dJointSetHingeParam(r.hinge[s], dParamVel, r.enabled[s] ? r.cmd[s] : 0.0);
@@ -369,6 +323,7 @@ void World::step() {
       r.last_angle[s] = a;
     }
   if (!m.frozen.empty()) m.updateFaults();
+  m.checkUpsets();
   if (m.steps % static_cast<uint64_t>(m.tool_every) == 0) {
     m.updateTools();
     m.updateMetrics(m.steps % static_cast<uint64_t>(m.tool_every * 10) == 0);
@@ -455,8 +410,10 @@ Truth World::truth() const {
     rt.tool_load = toolLoad(i);
     t.robots.push_back(rt);
   }
-  for (const auto& p : m.scenario.people) t.people.push_back({p.name, personAt(p, t.t).pose});
-  for (const auto& d : m.scenario.doors) t.doors.push_back({d.name, doorOpenAt(d, t.t)});
+  for (size_t i = 0; i < m.people.size(); ++i)
+    t.people.push_back({m.scenario.people[i].name, m.personNow(i).pose, m.people[i].gave_way_s});
+  for (size_t i = 0; i < m.doors.size(); ++i)
+    t.doors.push_back({m.scenario.doors[i].name, m.doors[i].open, m.doors[i].gave_way_s});
   t.brightness = brightnessAt(m.scenario.lighting, t.t);
   return t;
 }
@@ -470,9 +427,28 @@ Metrics World::metrics() const {
   out.litter = impl_->litter->counts();
   const double cell2 = Impl::kCoverageCell * Impl::kCoverageCell;
   for (const auto& r : impl_->robots)
-    out.robots.push_back({r.spec.name, r.distance, r.collisions, cv::countNonZero(r.coverage) * cell2});
+    out.robots.push_back({r.spec.name, r.distance, r.collisions, cv::countNonZero(r.coverage) * cell2, r.upsets, r.max_speed});
   return out;
 }
+
+void World::Impl::checkUpsets() {
+  for (int i = 0; i < static_cast<int>(robots.size()); ++i) {
+    RobotRt& r = robots[static_cast<size_t>(i)];
+    const dReal* v = dBodyGetLinearVel(r.chassis);
+    const double speed = std::hypot(v[0], v[1]);
+    const double tilt = std::acos(std::clamp(static_cast<double>(dBodyGetRotation(r.chassis)[10]), -1.0, 1.0));
+    r.max_speed = std::max(r.max_speed, speed);
+    const bool thrown = speed > kThrownSpeed, tipped = tilt > kTippedTilt;
+    if ((thrown || tipped) && !r.upset) {
+      ++r.upsets;
+      upset_events.push_back({static_cast<double>(steps) * dt, r.spec.name, thrown ? "thrown" : "tipped", pose(i), speed, tilt});
+    }
+    // Over only once it is back on its wheels and slow again.
+    r.upset = thrown || tipped || (r.upset && (speed > kThrownSpeed / 2 || tilt > kTippedTilt / 2));
+  }
+}
+
+const std::vector<UpsetEvent>& World::upsets() const { return impl_->upset_events; }
 
 const std::vector<Pose2>& World::path(int robot) const { return impl_->robot(robot).path; }
 const FloorPlan& World::floorPlan() const { return *impl_->plan; }

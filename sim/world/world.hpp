@@ -87,6 +87,8 @@ class World {
   const std::vector<Particle>& litter() const;
   const std::vector<Pile>& piles() const;
   Metrics metrics() const;
+  // Robots thrown or tipped over so far (types.hpp UpsetEvent): a physics defect each.
+  const std::vector<UpsetEvent>& upsets() const;
   // The planar path each robot took (sampled every 0.1 s).
   const std::vector<Pose2>& path(int robot) const;
   // Top-down picture: walls, furniture, doors, people, litter, robots and their paths.

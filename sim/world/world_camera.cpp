@@ -77,16 +77,17 @@ void World::Impl::buildStaticScene() {
 
 CameraScene World::Impl::cameraScene(int self) const {
   CameraScene sc;
-  const double t = static_cast<double>(steps) * dt;
-  for (const auto& d : scenario.doors) {
-    const auto st = doorLeafAt(d, t);
+  for (size_t i = 0; i < scenario.doors.size(); ++i) {
+    const DoorSpec& d = scenario.doors[i];
+    const auto st = doorNow(i);
     ScenePrism p;
     p.footprint = rectangle(st.pose.x, st.pose.y, st.pose.theta, d.width, d.thickness);
     p.z0 = 0, p.z1 = d.height, p.shade = 140;
     sc.prisms.push_back(std::move(p));
   }
-  for (const auto& person : scenario.people) {
-    const auto st = personAt(person, t);
+  for (size_t i = 0; i < scenario.people.size(); ++i) {
+    const PersonSpec& person = scenario.people[i];
+    const auto st = personNow(i);
     const double r = person.radius, hh = person.height;
     const double sx = -std::sin(st.pose.theta) * r * 0.45, sy = std::cos(st.pose.theta) * r * 0.45;
     sc.columns.push_back({st.pose.x + sx, st.pose.y + sy, r * 0.35, 0, hh * 0.5, 40});  // legs

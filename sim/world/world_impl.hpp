@@ -8,6 +8,7 @@
 #include <mrpt/random/RandomGenerators.h>
 #include <optional>
 
+#include "sim/world/actors.hpp"
 #include "sim/world/camera/renderer.hpp"
 #include "sim/world/floor_plan.hpp"
 #include "sim/world/litter.hpp"
@@ -57,6 +58,9 @@ struct RobotRt {
   std::vector<Pose2> path;
   cv::Mat coverage;  // CV_8U cells touched by the body
   int vacuumed = 0;
+  bool upset = false;  // inside an UpsetEvent (thrown or tipped) now
+  int upsets = 0;
+  double max_speed = 0;
   // camera
   std::unique_ptr<CameraRenderer> renderer;
 };
@@ -74,6 +78,9 @@ struct World::Impl {
   struct Actor {
     dBodyID body = nullptr;
     dGeomID geom = nullptr;
+    uint64_t walked = 0;  // a person: steps of its schedule walked (it lags sim time while it waits)
+    double open = 0;      // a door: how open it stands, 0 closed .. 1 open
+    double gave_way_s = 0;  // time spent held back by a robot in the way
   };
   std::vector<Actor> people, doors;
   uint64_t steps = 0;
@@ -82,11 +89,16 @@ struct World::Impl {
   unsigned long ode_rand = 0;  // ODE's global random state, kept per world
   mrpt::random::CRandomGenerator sensor_rng;
   static constexpr double kCoverageCell = 0.02;
+  // Upsets: a robot drives at 0.3 m/s at most and people walk at 0.9; climbing a cable
+  // or a book tilts it a few degrees.
+  static constexpr double kThrownSpeed = 1.5, kTippedTilt = 0.5236;
   mutable cv::Mat marker_texture;
   // Per scenario fault: the reading it froze (stuck whisker), set at its at_s.
   std::vector<std::optional<WhiskerReading>> frozen;
   std::vector<int> fault_robot;
   void updateFaults();
+  std::vector<UpsetEvent> upset_events;
+  void checkUpsets();
   std::vector<WhiskerReading> whiskerReadings(int robot) const;
 
   explicit Impl(Scenario s);
@@ -99,7 +111,11 @@ struct World::Impl {
   void buildStatic();
   void buildActors();
   void buildRobot(const RobotSpec& spec, int index);
-  void placeActors(double t);
+  // Places people and doors for the next step; with `advance`, each moves on by its
+  // schedule unless that would bring it into a robot (give_way.hpp).
+  void placeActors(bool advance);
+  ActorState personNow(size_t i) const;
+  ActorState doorNow(size_t i) const;
   void nearCallback(dGeomID a, dGeomID b);
   void updateTools();
   void updateMetrics(bool sample_path);

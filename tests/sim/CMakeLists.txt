@@ -3,6 +3,7 @@ cleaning_test(sim_world_test
     test_scenario.cpp
     test_actors.cpp
     test_physics.cpp
+    test_contacts.cpp
     test_sensors.cpp
     test_tools.cpp
     test_camera.cpp

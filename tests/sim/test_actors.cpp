@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "sim/world/actors.hpp"
+#include "sim/world/give_way.hpp"
 #include "sim/world/world.hpp"
 #include "tests/sim/room.hpp"
 
@@ -51,15 +52,18 @@ TEST(Actors, LightingIsPiecewiseLinearAndPeriodic) {
   EXPECT_DOUBLE_EQ(brightnessAt(l, 35), 0.75);
 }
 
-TEST(Actors, APersonPushesARobotOutOfTheWay) {
+TEST(Actors, APersonWaitsForARobotInItsWay) {
+  // People give way (give_way.hpp): this one stops short of the robot rather than push it.
   World w(test::room(6, "people:\n  - {name: p, path: [[1, 3], [5, 3]], speed: 0.5, loop: false}\n"
                         "robots:\n  - {name: flo, kind: flo, pose: [3, 3.2, 90]}\n"));
   w.advance(6.0);
   const auto t = w.truth();
   ASSERT_EQ(t.people.size(), 1u);
-  EXPECT_NEAR(t.people[0].pose.x, 4.0, 1e-6);
-  EXPECT_GT(std::hypot(t.robots[0].pose.x - 3, t.robots[0].pose.y - 3.2), 0.05);
-  EXPECT_GE(w.metrics().robots[0].collisions, 1);
+  // Its radius, the robot's half width over the wheels and the margin short of its axis.
+  EXPECT_NEAR(t.people[0].pose.x, 3.0 - 0.22 - 0.22 - kGiveWayMargin, 0.002);
+  EXPECT_NEAR(t.people[0].gave_way_s, 6.0 - (2.54 - 1.0) / 0.5, 0.01);
+  EXPECT_LT(std::hypot(t.robots[0].pose.x - 3, t.robots[0].pose.y - 3.2), 0.005);
+  EXPECT_EQ(w.metrics().robots[0].collisions, 0);
 }
 
 TEST(Actors, AnOpenDoorLetsARobotThrough) {
