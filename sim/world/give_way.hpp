@@ -26,6 +26,11 @@ double distanceTo(const Footprint& f, Vec2 a, Vec2 b);
 
 // How close an actor's surface comes to a robot before it stops.
 constexpr double kGiveWayMargin = 0.02;
+// A person who has waited this long steps around the robot: it walks on and its body
+// passes the robot without contact until it is clear (we do not plan the detour). Two
+// people waiting on either side of a robot wedged against a pole held it for 135 s
+// (Flo, seed 1) when they only waited.
+constexpr double kPatience = 3.0;
 
 // A move from `now` to `next` (distances from the actor's surface axis to a robot) is
 // refused when it ends within the margin and closer than it started: moving away, or

@@ -182,6 +182,8 @@ void World::Impl::nearCallback(dGeomID a, dGeomID b) {
     std::swap(a, b);
     std::swap(ta, tb);
   }
+  // A person stepping around a robot (give_way.hpp) passes it without contact.
+  if (tb->kind == GeomTag::Person && people[static_cast<size_t>(tb->actor)].around) return;
   dContact c[4];
   const int n = dCollide(a, b, 4, &c[0].geom, sizeof(dContact));
   if (n == 0) return;

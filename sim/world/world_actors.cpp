@@ -1,5 +1,6 @@
 // People and doors in ODE: kinematic bodies placed by their schedules each step, held
 // back while a robot is in the way (give_way.hpp says why).
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -31,12 +32,13 @@ std::pair<Vec2, Vec2> leaf(const DoorSpec& d, double f) {
 
 void World::Impl::buildActors() {
   for (const auto& p : scenario.people) {
+    const int index = static_cast<int>(people.size());
     Actor a;
     a.body = dBodyCreate(world);
     dBodySetKinematic(a.body);
     a.geom = dCreateCylinder(space, p.radius, p.height);
     dGeomSetBody(a.geom, a.body);
-    dGeomSetData(a.geom, tag({GeomTag::Person}));
+    dGeomSetData(a.geom, tag({GeomTag::Person, -1, -1, index}));
     dGeomSetCategoryBits(a.geom, kCatActor);
     dGeomSetCollideBits(a.geom, kCatRobot);
     people.push_back(a);
@@ -73,10 +75,22 @@ void World::Impl::placeActors(bool advance) {
       ++a.walked;
     } else if (advance) {
       const ActorState next = personAt(p, static_cast<double>(a.walked + 1) * dt);
-      bool wait = false;
-      for (const auto& f : robot_at)
-        wait = wait || refused(distanceTo(f, {st.pose.x, st.pose.y}), distanceTo(f, {next.pose.x, next.pose.y}), p.radius);
-      if (wait) {
+      bool wait = false, clear = true;
+      for (const auto& f : robot_at) {
+        const double now = distanceTo(f, {st.pose.x, st.pose.y}), then = distanceTo(f, {next.pose.x, next.pose.y});
+        wait = wait || refused(now, then, p.radius);
+        clear = clear && std::min(now, then) > p.radius + kGiveWayMargin;
+      }
+      bool stand = false;
+      if (a.around) {
+        a.around = !clear;
+      } else if (wait) {
+        a.waiting_s += dt;
+        a.around = a.waiting_s >= kPatience;
+        stand = !a.around;
+      }
+      if (!wait || a.around) a.waiting_s = 0;
+      if (stand) {
         st.vx = st.vy = 0;
         a.gave_way_s += dt;
       } else {

@@ -30,6 +30,7 @@ struct GeomTag {
   enum Kind { Floor, Static, Cable, Door, Person, Chassis, Wheel, Caster, Bumper } kind;
   int robot = -1;  // owner for robot parts
   int side = -1;   // wheel side
+  int actor = -1;  // a person's index
 };
 
 // One robot's bodies and run-time state (robot_body.cpp builds it).
@@ -81,6 +82,8 @@ struct World::Impl {
     uint64_t walked = 0;  // a person: steps of its schedule walked (it lags sim time while it waits)
     double open = 0;      // a door: how open it stands, 0 closed .. 1 open
     double gave_way_s = 0;  // time spent held back by a robot in the way
+    double waiting_s = 0;   // this wait so far
+    bool around = false;    // a person stepping around a robot: passes it without contact
   };
   std::vector<Actor> people, doors;
   uint64_t steps = 0;

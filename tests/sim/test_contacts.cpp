@@ -2,7 +2,8 @@
 // swinging on into a robot caught against a wall used to squeeze it until ODE flung it
 // (Flo, seed 2, t 141.6 s: the closing corridor door threw it 1 m at 3.5 m/s and left it
 // upside down, wheels spinning, for the rest of the run). People and doors now give way
-// to a robot in their way; a robot thrown or tipped over is named as an upset.
+// to a robot in their way (a person steps around it after a while); a robot thrown or
+// tipped over is named as an upset.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -63,7 +64,7 @@ World personAndRobotAtTheWall() {
 
 TEST(Contacts, APersonStopsForARobotPinnedAgainstAWallInsteadOfCrushingIt) {
   World w = personAndRobotAtTheWall();
-  const double fastest = advanceWatching(w, 6.0);
+  double fastest = advanceWatching(w, 5.5);  // there at 2.8 s, waits for 3 s
   const auto t = w.truth();
   EXPECT_LT(fastest, 0.5);
   EXPECT_TRUE(w.upsets().empty()) << w.upsets().front().what << " at " << w.upsets().front().t;
@@ -72,11 +73,25 @@ TEST(Contacts, APersonStopsForARobotPinnedAgainstAWallInsteadOfCrushingIt) {
   // The person waits a margin clear of the robot's outline (wheels 0.22 m from its axis).
   EXPECT_NEAR(t.people[0].pose.y, 0.33 + 0.22 + 0.22 + kGiveWayMargin, 0.005);
   EXPECT_GT(t.people[0].gave_way_s, 2.0);
+  // Out of patience it steps around the robot, which it passes without touching.
+  double lowest = 3;
+  for (int i = 0; i < 150; ++i) {
+    fastest = advanceWatching(w, 0.01, fastest);
+    lowest = std::min(lowest, w.truth().people[0].pose.y);
+  }
+  EXPECT_NEAR(lowest, 0.3, 0.01);
+  EXPECT_NEAR(w.truth().people[0].gave_way_s, kPatience, 0.01);
+  EXPECT_LT(fastest, 0.5);
+  EXPECT_NEAR(w.truth().robots[0].pose.y, 0.33, 0.01);
+  EXPECT_EQ(w.metrics().robots[0].collisions, 0);
+  w.advance(3.0);  // back up its path, clear of the robot: solid again
+  EXPECT_NEAR(w.truth().robots[0].pose.y, 0.33, 0.01);
+  EXPECT_TRUE(w.upsets().empty());
 }
 
 TEST(Contacts, APersonWalksOnOnceTheRobotHasLeft) {
   World w = personAndRobotAtTheWall();
-  w.advance(5.0);
+  w.advance(4.0);
   EXPECT_GT(w.truth().people[0].pose.y, 0.75);  // waiting
   w.setWheelCommand(0, 6.0, 6.0);  // east along the wall, out of the way
   double lowest = 3;
