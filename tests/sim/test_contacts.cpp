@@ -103,6 +103,14 @@ TEST(Contacts, APersonWalksOnOnceTheRobotHasLeft) {
   EXPECT_TRUE(w.upsets().empty());
 }
 
+TEST(Contacts, GivingWayRepeatsToTheBit) {  // waiting and stepping around are state, not chance
+  World a = personAndRobotAtTheWall(), b = personAndRobotAtTheWall();
+  a.advance(8.0);
+  b.advance(8.0);
+  EXPECT_EQ(a.stateHash(), b.stateHash());
+  EXPECT_DOUBLE_EQ(a.truth().people[0].gave_way_s, b.truth().people[0].gave_way_s);
+}
+
 TEST(Contacts, ARobotFasterThanAnythingCanDriveItIsNamedAsThrown) {
   World w(test::room(8, "robots:\n  - {name: flo, kind: flo, pose: [1, 4, 0]}\n"));
   w.setWheelCommand(0, 60.0, 60.0);  // 3 m/s: no drive of the lab's goes near that
