@@ -39,6 +39,19 @@ steer:
   max_turn_rad_s: 1.0
   sonar_stop_m: 0.40
   turn_bias: 0.25
+look:                             # Wander looks where the floor was not seen lately (robots/joh/look_map.hpp)
+  on: true
+  cell_m: 0.25
+  extent_m: 20.0                  # the map spans +-this around the odometry origin
+  range_m: 2.8                    # free floor seen nearer than this counts as looked at
+  stale_s: 120.0                  # Flo leaves a pile about every minute and a half
+  half_width_m: 0.5
+  near_m: 0.6
+  replan_s: 1.0
+  turn_cost: 1.0                  # m^2 of stale floor per rad of turn
+  max_turn_rad: 1.0               # headings considered (the camera sees +-0.5 rad: floor abeam always looks stale)
+  min_gain_m2: 0.5
+  turn_bias: 1.0
 litter:
   merge_m: 0.35
   min_strength: 0.25
@@ -51,6 +64,7 @@ bump:
   reverse_s: 1.0
   reverse_speed_m_s: 0.12
   turn_rad_s: 1.0
+  turn_s: 1.2                     # still pressed after backing off and turning: again the other way, in an arc
   blacklist_m: 0.45
   blacklist_s: 120.0
 stuck:                            # wheels turning, nothing moving (high-centred on a cable)
@@ -65,6 +79,7 @@ flo:
   seen_hold_s: 2.5
   known_s: 30.0
   look_s: 14.0                    # the slow circle looking for Flo during a dump
+  look_far_s: 4.0                 # ...when Flo was not seen within known_s: it is far off, out of the finder's range
   scan_rad_s: 0.5
   dump_timeout_s: 45.0
   place_wait_s: 3.0

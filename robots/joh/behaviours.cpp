@@ -46,23 +46,53 @@ class FnFd final : public abba::FeatureDetector {
 };
 
 // Wander: drive where the floor is free (paper 2.2, Figure 4a), vacuum on, so that litter
-// on open floor is picked up on the way. The heading it prefers drifts slowly from side to
-// side so that successive runs cover new floor.
+// on open floor is picked up on the way, and look for litter where the camera has not
+// looked lately (the look map): every look.replan_s, of the open headings the one whose
+// corridor holds the most floor not seen for look.stale_s, less a cost for turning, becomes
+// the heading to keep (in odometry, so that it holds while Joh turns to it). With nothing
+// stale in reach, the preferred heading drifts slowly from side to side.
 class WanderCm final : public abba::CompetenceModule {
  public:
   WanderCm(Blackboard& bb, bool sonar_only) : bb_(bb), sonar_only_(sonar_only) {}
+  void activate(CmContext&) override { next_plan_ = 0; }
   CmStatus iterate(CmContext&) override {
     const auto& c = bb_.cfg;
     bb_.cmd.tool = c.vacuum_rad_s;
-    const double desired = 0.6 * std::sin(bb_.s.t / 23.0) * std::sin(bb_.s.t / 7.1);
     const auto obs = bb_.obstacles();
-    const Steer st = steer(obs, desired, sonar_only_ ? 0.6 * c.speed : c.speed, c);
+    const Pose& pose = bb_.per.pose();
+    const bool look = c.look_on && !sonar_only_ && bb_.per.vision_ok();
+    if (look && bb_.s.t >= next_plan_) {
+      next_plan_ = bb_.s.t + c.look_replan_s;
+      have_aim_ = false;
+      double best = -1e9, best_gain = 0, best_phi = 0;
+      // Headings within look.max_turn_rad only: the camera sees about +-0.5 rad, so floor
+      // abeam always looks stale, and chasing it made Joh drive in circles.
+      const int kmax = std::min(15, static_cast<int>(c.look_max_turn / 0.1 + 1e-9));
+      for (int k = -kmax; k <= kmax; ++k) {
+        const double phi = 0.1 * k;
+        const double far = std::min(clearance(obs, phi, c.half_width) - 0.2, c.look_range_m);
+        if (far <= c.look_near_m) continue;
+        const double gain = bb_.per.look_map().stale_along(pose, phi, c.look_near_m, far, c.look_half_width_m, bb_.s.t,
+                                                           c.look_stale_s);
+        const double score = gain - c.look_turn_cost * std::abs(phi);
+        if (score > best) best = score, best_gain = gain, best_phi = phi;
+      }
+      if (best_gain >= c.look_min_gain) have_aim_ = true, aim_ = wrap(pose.theta + best_phi);
+    }
+    double desired = 0.6 * std::sin(bb_.s.t / 23.0) * std::sin(bb_.s.t / 7.1);
+    JohConfig sc = c;
+    if (look && have_aim_) {
+      desired = wrap(aim_ - pose.theta);
+      sc.wander_turn_bias = c.look_turn_bias;  // hold to it more firmly than to the drift
+    }
+    const Steer st = steer(obs, desired, sonar_only_ ? 0.6 * c.speed : c.speed, sc);
     bb_.cmd.v = st.v;
     bb_.cmd.w = st.w;
     if (st.blocked) {
       // Keep turning the same way until open, so it does not dither between sides.
       if (turn_dir_ == 0) turn_dir_ = st.w >= 0 ? 1 : -1;
       bb_.cmd.w = turn_dir_ * c.max_turn;
+      next_plan_ = 0;  // open again: choose afresh
     } else {
       turn_dir_ = 0;
     }
@@ -73,6 +103,8 @@ class WanderCm final : public abba::CompetenceModule {
   Blackboard& bb_;
   bool sonar_only_;
   int turn_dir_ = 0;
+  double next_plan_ = 0, aim_ = 0;
+  bool have_aim_ = false;
 };
 
 // Vacuum: servo on the interest operator's litter (its image position to the floor, kept
@@ -127,12 +159,18 @@ class BumpReflexCm final : public abba::CompetenceModule {
     const auto& c = bb_.cfg;
     const double dt = bb_.s.t - start_;
     bb_.cmd.tool = 0;
-    if (dt < c.bump_reverse_s) {
+    // Back off, then turn away. Still pressed after that (wedged on a leg, or pinned by a
+    // person), the same again the other way, backing off in an arc: turning on the spot
+    // one way alone kept Joh against a desk leg for minutes.
+    const double cycle = c.bump_reverse_s + c.bump_turn_s;
+    const int n = static_cast<int>(dt / cycle);
+    const double u = dt - n * cycle, dir = n % 2 == 0 ? dir_ : -dir_;
+    if (u < c.bump_reverse_s) {
       bb_.cmd.v = -c.bump_reverse_speed;
-      bb_.cmd.w = 0;
+      bb_.cmd.w = n == 0 ? 0.0 : dir * 0.8 * c.bump_turn_rate;
     } else {
       bb_.cmd.v = 0;
-      bb_.cmd.w = dir_ * c.bump_turn_rate;
+      bb_.cmd.w = dir * c.bump_turn_rate;
     }
     return CmStatus::Running;
   }
@@ -262,7 +300,8 @@ class LookForFloCm final : public abba::CompetenceModule {
       bb_.cmd.w = std::abs(e) < 0.1 ? 0.0 : std::clamp(1.5 * e, -c.max_turn, c.max_turn);
       return CmStatus::Running;
     }
-    if (now - aim_until_ > c.flo_look_s) {
+    // Flo not seen lately is far off, beyond the marker finder's range: a short look only.
+    if (now - aim_until_ > (aim_ ? c.flo_look_s : c.flo_look_far_s)) {
       bb_.per.give_up_look();
       return CmStatus::Finished;
     }

@@ -29,6 +29,18 @@ JohConfig JohConfig::load(pal::Params& p) {
   c.max_turn = p.get<double>("steer.max_turn_rad_s", c.max_turn);
   c.sonar_stop = p.get<double>("steer.sonar_stop_m", c.sonar_stop);
   c.wander_turn_bias = p.get<double>("steer.turn_bias", c.wander_turn_bias);
+  c.look_on = p.get<bool>("look.on", c.look_on);
+  c.look_cell_m = p.get<double>("look.cell_m", c.look_cell_m);
+  c.look_extent_m = p.get<double>("look.extent_m", c.look_extent_m);
+  c.look_range_m = p.get<double>("look.range_m", c.look_range_m);
+  c.look_stale_s = p.get<double>("look.stale_s", c.look_stale_s);
+  c.look_half_width_m = p.get<double>("look.half_width_m", c.look_half_width_m);
+  c.look_near_m = p.get<double>("look.near_m", c.look_near_m);
+  c.look_replan_s = p.get<double>("look.replan_s", c.look_replan_s);
+  c.look_turn_cost = p.get<double>("look.turn_cost", c.look_turn_cost);
+  c.look_max_turn = p.get<double>("look.max_turn_rad", c.look_max_turn);
+  c.look_min_gain = p.get<double>("look.min_gain_m2", c.look_min_gain);
+  c.look_turn_bias = p.get<double>("look.turn_bias", c.look_turn_bias);
   c.pid.kp = p.get<double>("vacuum.pid.kp", c.pid.kp);
   c.pid.ki = p.get<double>("vacuum.pid.ki", c.pid.ki);
   c.pid.kd = p.get<double>("vacuum.pid.kd", c.pid.kd);
@@ -46,6 +58,7 @@ JohConfig JohConfig::load(pal::Params& p) {
   c.bump_reverse_s = p.get<double>("bump.reverse_s", c.bump_reverse_s);
   c.bump_reverse_speed = p.get<double>("bump.reverse_speed_m_s", c.bump_reverse_speed);
   c.bump_turn_rate = p.get<double>("bump.turn_rad_s", c.bump_turn_rate);
+  c.bump_turn_s = p.get<double>("bump.turn_s", c.bump_turn_s);
   c.blacklist_m = p.get<double>("bump.blacklist_m", c.blacklist_m);
   c.blacklist_s = p.get<double>("bump.blacklist_s", c.blacklist_s);
   c.stuck_window_s = p.get<double>("stuck.window_s", c.stuck_window_s);
@@ -57,6 +70,7 @@ JohConfig JohConfig::load(pal::Params& p) {
   c.flo_seen_hold_s = p.get<double>("flo.seen_hold_s", c.flo_seen_hold_s);
   c.flo_known_s = p.get<double>("flo.known_s", c.flo_known_s);
   c.flo_look_s = p.get<double>("flo.look_s", c.flo_look_s);
+  c.flo_look_far_s = p.get<double>("flo.look_far_s", c.flo_look_far_s);
   c.flo_scan_rad_s = p.get<double>("flo.scan_rad_s", c.flo_scan_rad_s);
   c.dump_timeout_s = p.get<double>("flo.dump_timeout_s", c.dump_timeout_s);
   c.place_wait_s = p.get<double>("flo.place_wait_s", c.place_wait_s);
@@ -73,7 +87,7 @@ JohConfig JohConfig::load(pal::Params& p) {
   c.radio.retry_s = p.get<double>("radio.retry_s", c.radio.retry_s);
   c.radio.max_tries = p.get<int>("radio.max_tries", c.radio.max_tries);
   for (const char* k : {"steer.speed_m_s", "steer.half_width_m", "vacuum.speed_m_s", "litter.merge_m", "radio.retry_s",
-                        "vision.stale_s", "bump.hold_s"})
+                        "vision.stale_s", "bump.hold_s", "look.cell_m", "look.extent_m", "look.replan_s", "bump.turn_s"})
     if (p.has(k)) positive(p, k, p.get<double>(k, 1.0));
   return c;
 }

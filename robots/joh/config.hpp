@@ -32,6 +32,19 @@ struct JohConfig {
   double max_turn = 1.0;            // rad/s
   double sonar_stop = 0.40;         // m: a sonar this close in the corridor blocks it
   double wander_turn_bias = 0.25;   // score per rad of turning away from straight ahead
+  // Looking for litter (Wander): head where the floor has not been seen for look_stale_s.
+  bool look_on = true;              // off: Wander drifts from side to side as it did before
+  double look_cell_m = 0.25;        // the look map's cells
+  double look_extent_m = 20.0;      // it spans +-this around the odometry origin
+  double look_range_m = 2.8;        // free floor seen nearer than this counts as looked at
+  double look_stale_s = 120.0;      // floor not seen this long is worth looking at again
+  double look_half_width_m = 0.5;   // the view's corridor along a heading
+  double look_near_m = 0.6;
+  double look_replan_s = 1.0;       // the heading to look along is chosen this often
+  double look_turn_cost = 1.0;      // m^2 of stale floor per rad of turning away from ahead
+  double look_max_turn = 1.0;       // rad: headings considered
+  double look_min_gain = 0.3;       // m^2: less stale floor than this anywhere: drift as before
+  double look_turn_bias = 1.0;      // steering's pull to that heading (steer.turn_bias's role)
   // Vacuum servo (interest operator target, PID on bearing).
   PidGains pid;
   double vacuum_speed = 0.18;       // m/s approaching litter
@@ -45,6 +58,7 @@ struct JohConfig {
   // Bump reflex.
   double bump_hold_s = 2.2;         // Bump stays true this long after a press
   double bump_reverse_s = 1.0, bump_reverse_speed = 0.12, bump_turn_rate = 1.0;
+  double bump_turn_s = 1.2;         // the turn after backing off; still pressed then: again, the other way
   double blacklist_m = 0.45, blacklist_s = 120.0;  // a bumped target: ignored there this long
   double stuck_window_s = 5.0;      // odometry moved but no sonar range changed in this long: stuck
   double stuck_sonar_m = 0.05;
@@ -56,6 +70,7 @@ struct JohConfig {
   double flo_seen_hold_s = 2.5;     // FloInView held this long after a visible pose (frame time)
   double flo_known_s = 30.0;        // a pose of Flo this recent is where Joh looks for it
   double flo_look_s = 14.0;         // the slow circle looking for Flo lasts this long
+  double flo_look_far_s = 14.0;     // ... when Flo was not seen within flo_known_s (far off, out of the finder's range)
   double flo_scan_rad_s = 0.5;      // turn rate of that circle
   double dump_timeout_s = 45.0;     // dump_start with no pile report: forgotten
   double place_wait_s = 3.0;        // wait this long for Flo's poses around the report's time

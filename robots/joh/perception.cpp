@@ -7,7 +7,7 @@
 
 namespace joh {
 
-Perception::Perception(const JohConfig& cfg) : cfg_(cfg) {}
+Perception::Perception(const JohConfig& cfg) : cfg_(cfg), look_(cfg.look_cell_m, cfg.look_extent_m) {}
 
 void Perception::on_odometry(int64_t utime, const Pose& p) {
   history_.add(utime, p);
@@ -29,7 +29,16 @@ void Perception::on_free_space(const cleaning::free_space_t& m, double now_s) {
     // From the bottom of the image (the nearest floor) up: the first cell that is not
     // carpet is where the free floor in this direction ends.
     for (int r = m.rows - 1; r >= 0; --r) {
-      if (m.is_free[static_cast<std::size_t>(r * m.cols + c)]) continue;
+      if (m.is_free[static_cast<std::size_t>(r * m.cols + c)]) {
+        // Carpet below the first obstacle: floor the camera has looked at (four points a
+        // cell, so that the far rows, which cover much floor each, leave no gaps).
+        for (double su : {0.25, 0.75})
+          for (double sv : {0.25, 0.75}) {
+            const auto f = cfg_.camera.image_to_floor(Eigen::Vector2d((c + su) * dx - 0.5, (r + sv) * dy - 0.5));
+            if (f && f->norm() <= cfg_.look_range_m) look_.seen(compose(*at, Point{f->x(), f->y()}), ft);
+          }
+        continue;
+      }
       const Eigen::Vector2d px(dx / 2 - 0.5 + c * dx, dy / 2 - 0.5 + r * dy + dy / 2);
       const auto f = cfg_.camera.image_to_floor(px);
       if (!f || f->norm() > cfg_.max_obstacle_range_m) break;

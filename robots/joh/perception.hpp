@@ -15,6 +15,7 @@
 #include "cleaning/litter_seen_t.hpp"
 #include "robots/joh/config.hpp"
 #include "robots/joh/geometry.hpp"
+#include "robots/joh/look_map.hpp"
 
 namespace joh {
 
@@ -67,6 +68,8 @@ class Perception {
   double last_vision() const { return last_vision_; }
   double last_flo_msg() const { return last_flo_msg_; }
 
+  // Where the camera has seen free floor lately (Wander heads for floor not seen lately).
+  const LookMap& look_map() const { return look_; }
   // Obstacle points from free space, in the current body frame, fresh ones only.
   std::vector<Point> obstacles_body() const;
   // The litter target to servo on (near a pending pile if there is one), or nullopt.
@@ -106,6 +109,7 @@ class Perception {
   double now_ = 0;
   double last_vision_ = -1e9, last_flo_msg_ = -1e9;
   std::vector<std::pair<double, Point>> obstacles_;   // (frame time, odometry point)
+  LookMap look_;
   std::vector<LitterTarget> targets_;
   std::vector<std::pair<Point, double>> blacklist_;   // point, until
   int next_target_ = 1, next_pile_ = 1;

@@ -9,6 +9,7 @@
 #include "pal/core/params.hpp"
 #include "robots/joh/brain.hpp"
 #include "robots/joh/geometry.hpp"
+#include "robots/joh/look_map.hpp"
 #include "robots/joh/steer.hpp"
 
 namespace {
@@ -158,6 +159,47 @@ TEST(Perception, FreeSpaceObstacleFromTheLowestNonCarpetCell) {
   EXPECT_FALSE(per.vision_ok());
 }
 
+TEST(LookMap, FloorAlongAHeadingIsStaleUntilSeenAgain) {
+  LookMap m(0.25, 20.0);
+  const Pose joh{1.0, 1.0, 0.0};
+  // Nothing seen yet: the whole corridor 0.5..2.5 m ahead, 1 m wide (in whole cells) is stale.
+  const double fresh = m.stale_along(joh, 0.0, 0.5, 2.5, 0.5, 10.0, 120.0);
+  EXPECT_GT(fresh, 2.0);
+  EXPECT_LT(fresh, 3.2);
+  for (double x = 1.3; x <= 3.7; x += 0.1)
+    for (double y = 0.3; y <= 1.7; y += 0.1) m.seen({x, y}, 10.0);
+  EXPECT_EQ(m.last_seen({2.0, 1.0}), 10.0);
+  EXPECT_EQ(m.last_seen({-3.0, 1.0}), LookMap::kNever);
+  EXPECT_EQ(m.last_seen({25.0, 1.0}), LookMap::kNever);  // off the map
+  EXPECT_EQ(m.stale_along(joh, 0.0, 0.5, 2.5, 0.5, 20.0, 120.0), 0.0);         // just seen
+  EXPECT_NEAR(m.stale_along(joh, M_PI / 2, 0.5, 2.5, 0.5, 20.0, 120.0), fresh, 0.2);  // to the left: not
+  EXPECT_NEAR(m.stale_along(joh, 0.0, 0.5, 2.5, 0.5, 200.0, 120.0), fresh, 1e-9);     // long ago: stale again
+}
+
+TEST(Perception, FreeFloorInViewIsLookedAt) {
+  const JohConfig c = config();
+  Perception per(c);
+  per.on_odometry(1'000'000, {0, 0, M_PI / 2});  // facing +y
+  per.update(1.0);
+  cleaning::free_space_t m{};
+  m.utime = 1'000'000;
+  m.rows = static_cast<int16_t>(c.grid_rows);
+  m.cols = static_cast<int16_t>(c.grid_cols);
+  m.n = m.rows * m.cols;
+  m.value.assign(static_cast<std::size_t>(m.n), 0.5f);
+  m.is_free.assign(static_cast<std::size_t>(m.n), true);
+  // The right half of the view ends in an obstacle at row 8: floor beyond it is not seen.
+  for (int col = 8; col < m.cols; ++col)
+    for (int r = 0; r <= 8; ++r) m.is_free[static_cast<std::size_t>(r * m.cols + col)] = false;
+  per.on_free_space(m, 1.5);
+  const LookMap& look = per.look_map();
+  EXPECT_EQ(look.last_seen({-0.2, 1.5}), 1.0);       // ahead, left of the axis: seen (at the frame's time)
+  EXPECT_EQ(look.last_seen({0.0, -1.5}), LookMap::kNever);   // behind
+  EXPECT_EQ(look.last_seen({0.0, 3.5}), LookMap::kNever);    // beyond look.range_m
+  EXPECT_EQ(look.last_seen({0.5, 2.5}), LookMap::kNever);    // right of the axis, beyond the obstacle
+  EXPECT_EQ(look.last_seen({-0.5, 2.5}), 1.0);               // the same range on the left: seen
+}
+
 cleaning::flo_pose_t flo_seen(int64_t utime, double x, double y, double h) {
   cleaning::flo_pose_t m{};
   m.utime = utime;
@@ -273,6 +315,25 @@ TEST_F(JohNetwork, WandersOnFreeSpaceSonarWithoutVisionBumpReflexFirst) {
   EXPECT_EQ(run(350), "SonarWander");
 }
 
+TEST_F(JohNetwork, BumpReflexStillPressedTriesTheOtherWay) {
+  vision(s_.utime);
+  run(20);
+  EXPECT_EQ(run(50, true), "BumpReflex");  // 0.5 s: backing off straight
+  EXPECT_LT(cmd_.v, 0.0);
+  EXPECT_EQ(cmd_.w, 0.0);
+  run(100, true);                          // 1.5 s: turning away on the spot
+  EXPECT_EQ(cmd_.v, 0.0);
+  EXPECT_GT(cmd_.w, 0.0);
+  run(100, true);                          // 2.5 s, still pressed: backing off in an arc, the other way
+  EXPECT_EQ(brain_.active(), "BumpReflex");
+  EXPECT_LT(cmd_.v, 0.0);
+  EXPECT_LT(cmd_.w, 0.0);
+  run(100, true);                          // 3.5 s: turning the other way
+  EXPECT_EQ(cmd_.v, 0.0);
+  EXPECT_LT(cmd_.w, 0.0);
+  EXPECT_EQ(brain_.blackboard().bumps, 1);
+}
+
 TEST_F(JohNetwork, DodgesSomeoneWalkingAtItFromBehind) {
   vision(s_.utime);
   s_.sonar.valid = true;
@@ -292,6 +353,60 @@ TEST_F(JohNetwork, DodgesSomeoneWalkingAtItFromBehind) {
   // A still echo at the same range is no reason to dodge: after hold_s, back to Wander.
   vision(s_.utime);
   EXPECT_EQ(run(250), "Wander");
+}
+
+TEST_F(JohNetwork, WanderHeadsForFloorNotSeenLately) {
+  // Joh looks to its left (+y), then straight ahead (+x): the floor to its right is the
+  // floor not yet seen, and Wander turns to it.
+  s_.odo = {0, 0, M_PI / 2};
+  run(20);
+  vision(s_.utime);
+  run(10);
+  s_.odo = {0, 0, 0};
+  run(10);
+  vision(s_.utime);
+  EXPECT_EQ(run(100), "Wander");      // past look.replan_s: the heading chosen afresh
+  EXPECT_LT(cmd_.w, -0.3);
+  EXPECT_GT(cmd_.tool, 1.0);
+  // Without the look map it keeps (nearly) straight on.
+  JohConfig off = cfg_;
+  off.look_on = false;
+  Brain plain(off, source("config/networks/joh.yaml"));
+  Sensors s;
+  Command cmd;
+  for (int k = 0; k < 60; ++k) {
+    s.t += 0.01;
+    s.utime = static_cast<int64_t>(std::llround(s.t * 1e6));
+    s.odo = {0, 0, k < 30 ? M_PI / 2 : 0.0};
+    if (k == 20 || k == 40) {
+      cleaning::free_space_t m{};
+      m.utime = s.utime - 10'000;
+      m.rows = static_cast<int16_t>(off.grid_rows);
+      m.cols = static_cast<int16_t>(off.grid_cols);
+      m.n = m.rows * m.cols;
+      m.value.assign(static_cast<std::size_t>(m.n), 0.5f);
+      m.is_free.assign(static_cast<std::size_t>(m.n), true);
+      plain.perception().on_free_space(m, s.t);
+    }
+    cmd = plain.step(s);
+  }
+  EXPECT_EQ(plain.active(), "Wander");
+  EXPECT_GT(cmd.w, -0.1);
+}
+
+TEST_F(JohNetwork, ShortLookForFloThatWasNotSeenLately) {
+  vision(s_.utime);
+  run(20);
+  auto& per = brain_.perception();
+  per.on_radio("dump_start", {}, s_.utime, s_.t);
+  EXPECT_EQ(run(30), "LookForFlo");
+  EXPECT_EQ(cmd_.tool, 0.0);
+  vision(s_.utime);
+  EXPECT_EQ(run(200), "LookForFlo");  // 2.3 s: still looking (flo.look_far_s)
+  vision(s_.utime);
+  EXPECT_EQ(run(200), "Wander");      // 4.3 s: given up, Flo is far off
+  EXPECT_TRUE(per.dump_announced());
+  EXPECT_FALSE(per.flo_dumping());
 }
 
 TEST_F(JohNetwork, VacuumServoesOnLitterThenTrackFloDuringADump) {

@@ -1,0 +1,48 @@
+#include "robots/joh/look_map.hpp"
+
+#include <cmath>
+
+namespace joh {
+
+LookMap::LookMap(double cell_m, double half_extent_m)
+    : cell_(cell_m), half_(half_extent_m), n_(static_cast<int>(std::ceil(2 * half_extent_m / cell_m))),
+      t_(static_cast<std::size_t>(n_) * static_cast<std::size_t>(n_), static_cast<float>(kNever)) {}
+
+int LookMap::index(const Point& p) const {
+  const int i = static_cast<int>(std::floor((p.x + half_) / cell_)), j = static_cast<int>(std::floor((p.y + half_) / cell_));
+  if (i < 0 || j < 0 || i >= n_ || j >= n_) return -1;
+  return j * n_ + i;
+}
+
+void LookMap::seen(const Point& p, double t) {
+  if (const int k = index(p); k >= 0) t_[static_cast<std::size_t>(k)] = static_cast<float>(t);
+}
+
+double LookMap::last_seen(const Point& p) const {
+  const int k = index(p);
+  return k < 0 ? kNever : t_[static_cast<std::size_t>(k)];
+}
+
+double LookMap::stale_along(const Pose& pose, double phi, double near, double far, double w, double now,
+                            double stale_s) const {
+  // Sample the corridor at half a cell and count each cell once (the samples of one heading
+  // are few: a short list of visited indices is enough).
+  std::vector<int> counted;
+  const double step = cell_ / 2;
+  for (double a = near; a <= far; a += step)
+    for (double l = -w; l <= w + 1e-9; l += step) {
+      const double x = a * std::cos(phi) - l * std::sin(phi), y = a * std::sin(phi) + l * std::cos(phi);
+      const int k = index(compose(pose, Point{x, y}));
+      if (k < 0) continue;
+      bool dup = false;
+      for (int c : counted) dup = dup || c == k;
+      if (dup) continue;
+      counted.push_back(k);
+    }
+  double stale = 0;
+  for (int k : counted)
+    if (now - t_[static_cast<std::size_t>(k)] > stale_s) stale += cell_ * cell_;
+  return stale;
+}
+
+}  // namespace joh
