@@ -52,6 +52,7 @@ seek:
   inner_corner_hold_s: 0.6        # and on turning this long after the front is free (no wall estimate meanwhile)
   leave_doors: false              # a door recognised (its open leaf, its gap) is left as an island, not gone through
   island_travel_m: 10.0           # a full left turn within this while following: furniture, leave it
+  island_by_sonar: false          # leave it towards the sonar's most open side, from a quarter turn right to behind (false: a quarter turn right)
 stop:
   reverse_speed_m_s: 0.06
   turn_rad_s: 0.9

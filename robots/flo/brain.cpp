@@ -4,6 +4,7 @@
 
 #include "robots/abba/io/network_yaml.hpp"
 #include "robots/flo/behaviours.hpp"
+#include "robots/flo/open_side.hpp"
 
 namespace flo {
 namespace {
@@ -139,6 +140,9 @@ void Brain::island(const Sensors& s) {
     if (!turns_.empty() && net_turn_ - turns_.front().second >= 2 * M_PI - 0.3 && (a == "Follow" || a == "ReverseTurn")) {
       escape_ = Escape::Turn;
       escape_turned_ = 0;
+      escape_turn_ = bb_.cfg.island_by_sonar && s.sonar_valid
+                         ? turn_right_towards_open(s.sonar_angle, s.sonar_range, M_PI / 2)
+                         : M_PI / 2;
       ++islands_;
       turns_.clear();
     }
@@ -153,7 +157,7 @@ void Brain::island(const Sensors& s) {
     escape_turned_ += dth;
     bb_.cmd.v = 0;
     bb_.cmd.w = -bb_.cfg.dump_turn_rate;
-    if (-escape_turned_ >= M_PI / 2) escape_ = Escape::Drive, escape_from_ = odometer_;
+    if (-escape_turned_ >= escape_turn_) escape_ = Escape::Drive, escape_from_ = odometer_;
   } else {
     bb_.cmd.v = bb_.cfg.seek_speed;
     bb_.cmd.w = 0;

@@ -62,6 +62,7 @@ class Brain {
   double odometer_ = 0, net_turn_ = 0;
   enum class Escape { None, Turn, Drive } escape_ = Escape::None;
   double escape_turned_ = 0, escape_from_ = 0;
+  double escape_turn_ = M_PI / 2;  // how far right to turn (open_side.hpp)
   std::uint64_t islands_ = 0, doors_left_ = 0, wedged_ = 0;
   StuckMonitor stuck_;
   double backout_until_ = -1;

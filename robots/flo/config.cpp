@@ -50,6 +50,7 @@ FloConfig FloConfig::load(pal::Params& p) {
   c.leave_doors = p.get<bool>("seek.leave_doors", c.leave_doors);
   c.corner_hold_s = p.get<double>("seek.inner_corner_hold_s", c.corner_hold_s);
   c.island_travel = p.get<double>("seek.island_travel_m", c.island_travel);
+  c.island_by_sonar = p.get<bool>("seek.island_by_sonar", c.island_by_sonar);
   c.stop_reverse_speed = p.get<double>("stop.reverse_speed_m_s", c.stop_reverse_speed);
   c.stop_turn = p.get<double>("stop.turn_rad_s", c.stop_turn);
   c.front_sonar_hit = p.get<double>("stop.front_sonar_m", c.front_sonar_hit);

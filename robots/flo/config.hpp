@@ -49,6 +49,7 @@ struct FloConfig {
   double corner_creep = 0.03;         // m/s while turning right at a front contact (inner corner)
   bool leave_doors = false;           // a door recognised is left as an island, not gone through
   double island_travel = 10.0;        // m: a full left turn within this is circling an island
+  bool island_by_sonar = false;       // leave it towards the sonar's most open side (else a quarter turn right)
   double corner_hold_s = 0.6;         // s: go on turning right this long after the front is free
   double stop_reverse_speed = 0.06;   // m/s backing off a front hit
   double stop_turn = 0.9;             // rad/s right while backing off

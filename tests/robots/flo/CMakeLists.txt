@@ -1,7 +1,7 @@
 # Flo's controller: filter, PID, whisker monitor and landmark detectors against worked
 # numbers and scripted runs, the announcements, and the brain in the world in-process.
 cleaning_test(flo_control_tests
-  SOURCES test_wall_filter.cpp test_pid.cpp test_announce.cpp test_whisker_monitor.cpp test_landmarks.cpp test_wheel_guard.cpp test_stuck_monitor.cpp
+  SOURCES test_wall_filter.cpp test_pid.cpp test_announce.cpp test_whisker_monitor.cpp test_landmarks.cpp test_wheel_guard.cpp test_stuck_monitor.cpp test_open_side.cpp
   DEPS flo_control LABEL unit TIMEOUT 60)
 cleaning_test(flo_closed_loop_tests
   SOURCES test_closed_loop.cpp
