@@ -92,9 +92,10 @@ struct World::Impl {
   unsigned long ode_rand = 0;  // ODE's global random state, kept per world
   mrpt::random::CRandomGenerator sensor_rng;
   static constexpr double kCoverageCell = 0.02;
-  // Upsets: a robot drives at 0.3 m/s at most and people walk at 0.9; climbing a cable
-  // or a book tilts it a few degrees.
-  static constexpr double kThrownSpeed = 1.5, kTippedTilt = 0.5236;
+  // Upsets: a robot drives at 0.3 m/s at most and people, who give way, no longer push
+  // it (a squeeze threw Joh at 1.45 m/s in one run, 18.9 in another); climbing a cable or
+  // a book tilts it a few degrees.
+  static constexpr double kThrownSpeed = 1.0, kTippedTilt = 0.5236;
   mutable cv::Mat marker_texture;
   // Per scenario fault: the reading it froze (stuck whisker), set at its at_s.
   std::vector<std::optional<WhiskerReading>> frozen;

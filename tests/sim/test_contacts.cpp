@@ -118,7 +118,7 @@ TEST(Contacts, ARobotFasterThanAnythingCanDriveItIsNamedAsThrown) {
   ASSERT_EQ(w.upsets().size(), 1u);  // one event for one throw, not one a step
   EXPECT_EQ(w.upsets()[0].what, "thrown");
   EXPECT_EQ(w.upsets()[0].robot, "flo");
-  EXPECT_GT(w.upsets()[0].speed_m_s, 1.5);
+  EXPECT_GT(w.upsets()[0].speed_m_s, 1.0);
   EXPECT_EQ(w.metrics().robots[0].upsets, 1);
   EXPECT_GT(w.metrics().robots[0].max_speed_m_s, 1.5);
 }
