@@ -391,6 +391,10 @@ def main(argv):
         report["litter"] = sm["litter"]
         report["piles"] = sm["piles"]
         report["state_hash"] = sm["state_hash"]
+        # Robots thrown or tipped over (a physics fault, named with time and place) and how
+        # long each person and door waited for a robot in its way.
+        report["upsets"] = sm.get("upsets", [])
+        report["actors"] = sm.get("actors", {})
         # The sim's own clock at its end: the monitor (a best-effort LCM listener) can miss
         # the last ticks on a loaded machine.
         report["sim_seconds"] = sm.get("sim_seconds", report["sim_seconds"])

@@ -73,6 +73,11 @@ def test_lockstep_run_brings_up_every_process_and_logs_their_messages(tmp_path):
     assert rep["wall_seconds"] > 0
     for k in ("scenario", "processes", "robots", "sim_seconds", "wall_seconds", "seed"):
         assert k in rep
+    # No robot thrown or tipped over; the people and the door each have a waiting time.
+    assert rep["upsets"] == []
+    assert {"alice", "bob", "corridor"} <= set(rep["actors"]), rep["actors"]
+    for r in ("flo", "joh"):
+        assert rep["robots"][r]["upsets"] == 0 and rep["robots"][r]["max_speed_m_s"] < 1.0, rep["robots"][r]
     for n in PROCESSES:
         assert (out / "logs" / f"{n}.log").stat().st_size > 0, n
 
