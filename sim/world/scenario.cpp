@@ -236,7 +236,7 @@ Scenario parse(const YamlValue& root) {
   if (root.has("physics")) {
     const auto p = root.at("physics");
     p.allowOnly({"step_s", "solver", "iterations", "wheel_friction", "wheel_slip", "body_friction", "tool_period_s",
-                 "max_correcting_vel_m_s", "give_way"});
+                 "max_correcting_vel_m_s", "give_way", "wheels_touch_obstacles"});
     s.physics.step_s = p.number("step_s", s.physics.step_s, 1e-4, 0.01);
     const std::string solver = p.text("solver", s.physics.quick_step ? "quick" : "exact");
     if (solver != "quick" && solver != "exact") p.at("solver").fail("expected 'quick' or 'exact'");
@@ -248,6 +248,7 @@ Scenario parse(const YamlValue& root) {
     s.physics.tool_period_s = p.number("tool_period_s", s.physics.tool_period_s, s.physics.step_s, 0.1);
     s.physics.max_correcting_vel = p.number("max_correcting_vel_m_s", s.physics.max_correcting_vel, 0, 1000);
     s.physics.give_way = p.boolean("give_way", s.physics.give_way);
+    s.physics.wheels_touch_obstacles = p.boolean("wheels_touch_obstacles", s.physics.wheels_touch_obstacles);
   }
   if (root.has("walls"))
     for (const auto& w : root.at("walls").items()) {

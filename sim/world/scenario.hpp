@@ -158,6 +158,11 @@ struct PhysicsSpec {
   // People and doors stop for a robot in their way (give_way.hpp); false: they walk and
   // swing on regardless, as before 2026-12 (for comparing runs).
   bool give_way = true;
+  // The wheels are spheres (their contact with the floor); true: they also touch what
+  // stands on it, 4 cm out of the chassis at each side (as before 2026-12). false: only the
+  // floor and cables, and the chassis is the robot's outline against legs, walls, people
+  // and the other robot, as a real wheel is a disc 2 cm wide within the chassis' width.
+  bool wheels_touch_obstacles = true;
 };
 
 // An injected sensor fault. `stuck`: from at_s (until until_s) the whisker reads what it

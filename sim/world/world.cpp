@@ -182,6 +182,11 @@ void World::Impl::nearCallback(dGeomID a, dGeomID b) {
     std::swap(a, b);
     std::swap(ta, tb);
   }
+  // Wheels against what stands on the floor: scenario.hpp, wheels_touch_obstacles.
+  auto floor_like = [](const GeomTag* t) { return t->kind == GeomTag::Floor || t->kind == GeomTag::Cable; };
+  if (!scenario.physics.wheels_touch_obstacles &&
+      ((ta->kind == GeomTag::Wheel && !floor_like(tb)) || (tb->kind == GeomTag::Wheel && !floor_like(ta))))
+    return;
   // A person stepping around a robot (give_way.hpp) passes it without contact.
   if (tb->kind == GeomTag::Person && people[static_cast<size_t>(tb->actor)].around) return;
   dContact c[4];

@@ -114,6 +114,28 @@ TEST(Physics, RobotDrivenIntoWallStopsAtIt) {
   EXPECT_NEAR(m.robots[0].distance_m, 2.75, 0.05);
 }
 
+// A leg 1 cm clear of the chassis' side (half width 0.18 m) but within the reach of the
+// left wheel's sphere (0.17 + 0.05 m): with wheels_touch_obstacles the sphere strikes it;
+// without, the chassis is the outline and the robot drives past untouched.
+TEST(Physics, WheelsTouchObstaclesOnlyWhenTheScenarioSaysSo) {
+  for (const bool touch : {true, false}) {
+    World w(test::room(6, std::string("physics: {wheels_touch_obstacles: ") + (touch ? "true" : "false") +
+                              "}\npoles:\n  - {center: [4.0, 3.21], radius: 0.02}\n"
+                              "robots:\n  - {name: flo, kind: flo, pose: [3, 3, 0]}\n"));
+    w.setWheelCommand(0, 6.0, 6.0);
+    w.advance(6.0);
+    const auto t = w.truth().robots[0];
+    const int collisions = w.metrics().robots[0].collisions;
+    if (touch) {
+      EXPECT_GE(collisions, 1);
+    } else {
+      EXPECT_EQ(collisions, 0);
+      EXPECT_GT(t.pose.x, 4.5);
+      EXPECT_NEAR(t.pose.y, 3.0, 0.01);
+    }
+  }
+}
+
 TEST(Physics, DisabledWheelsDoNotDrive) {
   World w = robotIn6mRoom();
   w.setWheelCommand(0, 6.0, 6.0);
