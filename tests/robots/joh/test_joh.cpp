@@ -18,6 +18,18 @@ using namespace joh;
 
 std::string source(const std::string& rel) { return std::string(CLEANING_SOURCE_DIR) + "/" + rel; }
 
+// A free-space result of Joh's grid size at `utime`, every cell free (tests block some).
+cleaning::free_space_t all_free(const JohConfig& c, int64_t utime) {
+  cleaning::free_space_t m{};
+  m.utime = utime;
+  m.rows = static_cast<int16_t>(c.grid_rows);
+  m.cols = static_cast<int16_t>(c.grid_cols);
+  m.n = m.rows * m.cols;
+  m.value.assign(static_cast<std::size_t>(m.n), 0.5f);
+  m.is_free.assign(static_cast<std::size_t>(m.n), true);
+  return m;
+}
+
 JohConfig config() {
   pal::Params p = pal::Params::load(source("config/joh.yaml"));
   JohConfig c = JohConfig::load(p);
@@ -136,13 +148,7 @@ TEST(Perception, FreeSpaceObstacleFromTheLowestNonCarpetCell) {
   Perception per(c);
   per.on_odometry(0, {0, 0, 0});
   per.update(0.0);
-  cleaning::free_space_t m{};
-  m.utime = 0;
-  m.rows = static_cast<int16_t>(c.grid_rows);
-  m.cols = static_cast<int16_t>(c.grid_cols);
-  m.n = m.rows * m.cols;
-  m.value.assign(static_cast<std::size_t>(m.n), 0.5f);
-  m.is_free.assign(static_cast<std::size_t>(m.n), true);
+  cleaning::free_space_t m = all_free(c, 0);
   // Column 8 (just right of the middle) is blocked from row 6 up.
   for (int r = 0; r <= 6; ++r) m.is_free[static_cast<std::size_t>(r * m.cols + 8)] = false;
   per.on_free_space(m, 0.5);
@@ -181,13 +187,7 @@ TEST(Perception, FreeFloorInViewIsLookedAt) {
   Perception per(c);
   per.on_odometry(1'000'000, {0, 0, M_PI / 2});  // facing +y
   per.update(1.0);
-  cleaning::free_space_t m{};
-  m.utime = 1'000'000;
-  m.rows = static_cast<int16_t>(c.grid_rows);
-  m.cols = static_cast<int16_t>(c.grid_cols);
-  m.n = m.rows * m.cols;
-  m.value.assign(static_cast<std::size_t>(m.n), 0.5f);
-  m.is_free.assign(static_cast<std::size_t>(m.n), true);
+  cleaning::free_space_t m = all_free(c, 1'000'000);
   // The right half of the view ends in an obstacle at row 8: floor beyond it is not seen.
   for (int col = 8; col < m.cols; ++col)
     for (int r = 0; r <= 8; ++r) m.is_free[static_cast<std::size_t>(r * m.cols + col)] = false;
@@ -284,13 +284,7 @@ class JohNetwork : public ::testing::Test {
     return brain_.active();
   }
   void vision(int64_t frame_utime) {
-    cleaning::free_space_t m{};
-    m.utime = frame_utime;
-    m.rows = static_cast<int16_t>(cfg_.grid_rows);
-    m.cols = static_cast<int16_t>(cfg_.grid_cols);
-    m.n = m.rows * m.cols;
-    m.value.assign(static_cast<std::size_t>(m.n), 0.5f);
-    m.is_free.assign(static_cast<std::size_t>(m.n), true);
+    cleaning::free_space_t m = all_free(cfg_, frame_utime);
     brain_.perception().on_free_space(m, s_.t);
   }
   JohConfig cfg_;
@@ -379,13 +373,7 @@ TEST_F(JohNetwork, WanderHeadsForFloorNotSeenLately) {
     s.utime = static_cast<int64_t>(std::llround(s.t * 1e6));
     s.odo = {0, 0, k < 30 ? M_PI / 2 : 0.0};
     if (k == 20 || k == 40) {
-      cleaning::free_space_t m{};
-      m.utime = s.utime - 10'000;
-      m.rows = static_cast<int16_t>(off.grid_rows);
-      m.cols = static_cast<int16_t>(off.grid_cols);
-      m.n = m.rows * m.cols;
-      m.value.assign(static_cast<std::size_t>(m.n), 0.5f);
-      m.is_free.assign(static_cast<std::size_t>(m.n), true);
+      cleaning::free_space_t m = all_free(off, s.utime - 10'000);
       plain.perception().on_free_space(m, s.t);
     }
     cmd = plain.step(s);
