@@ -70,7 +70,7 @@ void LandmarkDetector::wall_update(const Input& in, std::vector<Landmark>& out) 
     const double bx = in.x + c * (cfg_.fwd_x + in.fr_m) + s * cfg_.fwd_y, by = in.y + s * (cfg_.fwd_x + in.fr_m) - c * cfg_.fwd_y;
     const double ahead = std::atan2(ay - by, ax - bx);  // from the right contact to the left one
     if (std::abs(wrap(ahead - (ref->alpha + M_PI / 2))) < cfg_.angle_tol / 2)
-      if (auto m = meet(ref->fx, ref->fy, ref->alpha, bx, by, ahead); m && !inner_seen(m->first, m->second)) {
+      if (auto m = meet(ref->fx, ref->fy, ref->alpha, bx, by, ahead); m && !seen_near(inner_ahead_, m->first, m->second)) {
         out.push_back({"inner_corner", 0.9, m->first, m->second, ref->alpha});
         inner_ahead_.push_back({m->first, m->second, s_, 0});
         side_.reset();
@@ -105,20 +105,15 @@ void LandmarkDetector::wall_update(const Input& in, std::vector<Landmark>& out) 
       const double tol = cfg_.angle_tol;
       if (std::abs(turn + M_PI / 2) < tol && gap <= cfg_.corner_window) {
         if (auto m = meet(p.fx, p.fy, p.alpha, fx, fy, alpha)) {
-          if (!inner_seen(m->first, m->second))
+          if (!seen_near(inner_ahead_, m->first, m->second))
             out.push_back({"inner_corner", front_seen_ ? 0.9 : 0.6, m->first, m->second, alpha});
           inner_ = Corner{m->first, m->second, p.alpha, s_};
         }
       } else if (std::abs(turn - M_PI / 2) < tol && gap <= cfg_.corner_window + 1.0) {
-        if (auto m = meet(p.fx, p.fy, p.alpha, fx, fy, alpha); m && !outer_seen(m->first, m->second)) {
+        if (auto m = meet(p.fx, p.fy, p.alpha, fx, fy, alpha); m && new_outer(m->first, m->second))
           out.push_back({"outer_corner", front_seen_ ? 0.6 : 0.9, m->first, m->second, alpha});
-          outer_recent_.push_back({m->first, m->second, s_, 0});
-        }
       } else if (std::abs(std::abs(turn) - M_PI) < tol && gap <= cfg_.corner_window + 1.0) {
-        if (!outer_seen(p.lx, p.ly)) {
-          out.push_back({"outer_corner", 0.7, p.lx, p.ly, p.alpha});
-          outer_recent_.push_back({p.lx, p.ly, s_, 0});
-        }
+        if (new_outer(p.lx, p.ly)) out.push_back({"outer_corner", 0.7, p.lx, p.ly, p.alpha});
         // A thin end a door's width from an inner corner: an open door's leaf; the gap it
         // opened lies along the wall before the corner.
         if (inner_ && s_ - inner_->s < 2 * cfg_.door_gap_max + cfg_.corner_window) {
@@ -173,25 +168,24 @@ void LandmarkDetector::arc_update(const Input& in, std::vector<Landmark>& out) {
   }
   if (!in.front_touch || in.filter_valid) return;
   // The first touch after the surface was lost: a left turn of about 90 deg since.
-  if (std::abs(turn - M_PI / 2) < cfg_.angle_tol * 1.6 && !outer_seen(arc_->x, arc_->y)) {
+  if (std::abs(turn - M_PI / 2) < cfg_.angle_tol * 1.6 && new_outer(arc_->x, arc_->y)) {
     out.push_back({"outer_corner", 0.8, arc_->x, arc_->y, arc_->dir + M_PI / 2});
-    outer_recent_.push_back({arc_->x, arc_->y, s_, 0});
     side_ = Line{};
     side_->fx = arc_->x, side_->fy = arc_->y, side_->alpha = wrap(arc_->dir + M_PI / 2), side_->end_s = s_;
   }
   arc_.reset();
 }
 
-bool LandmarkDetector::outer_seen(double x, double y) const {
-  for (const auto& t : outer_recent_)
-    if (std::hypot(t.x - x, t.y - y) < 0.4) return true;
+bool LandmarkDetector::seen_near(const std::vector<Touch>& recent, double x, double y) const {
+  for (const auto& t : recent)
+    if (s_ - t.s < 3.0 && std::hypot(t.x - x, t.y - y) < 0.4) return true;
   return false;
 }
 
-bool LandmarkDetector::inner_seen(double x, double y) const {
-  for (const auto& t : inner_ahead_)
-    if (s_ - t.s < 3.0 && std::hypot(t.x - x, t.y - y) < 0.4) return true;
-  return false;
+bool LandmarkDetector::new_outer(double x, double y) {
+  if (seen_near(outer_recent_, x, y)) return false;
+  outer_recent_.push_back({x, y, s_, 0});
+  return true;
 }
 
 bool LandmarkDetector::off_walls(double x, double y) const {

@@ -111,7 +111,8 @@ class LandmarkDetector {
   // Inner corners seen ahead (both front whiskers on a wall across the followed one), so
   // that the turn that follows does not report the same corner again.
   std::vector<Touch> inner_ahead_;
-  bool inner_seen(double x, double y) const;
+  // Within 0.4 m of one of `recent` noted in the last 3 m: the same corner again.
+  bool seen_near(const std::vector<Touch>& recent, double x, double y) const;
   // A surface lost without a front contact (its end: lx, ly), with Flo's heading then. If
   // the left front whisker next touches after a left turn of about 90 deg, the end was an
   // outer corner, however short the surface or the next one (a cabinet's 0.45 m side is
@@ -123,7 +124,7 @@ class LandmarkDetector {
   std::optional<Arc> arc_;
   std::optional<Line> side_;      // the side after an arc corner, while it is near
   std::vector<Touch> outer_recent_;  // outer corners reported (not again within 0.4 m)
-  bool outer_seen(double x, double y) const;
+  bool new_outer(double x, double y);  // not seen_near: noted, to be reported
   void arc_update(const Input& in, std::vector<Landmark>& out);
   bool off_walls(double x, double y) const;
   void report_pole(double x, double y, double confidence, std::vector<Landmark>& out);
