@@ -196,9 +196,11 @@ def main(argv):
     clock = ["--lockstep"] if lockstep else ["--clock", "sim"]
     procs = []
 
+    def sets(name):  # this process's --set overrides, as its own --set arguments
+        return [x for kv in a.sets.get(name, []) for x in ("--set", kv)]
+
     def add(name, exe, extra, participant=True):
-        sets = [x for kv in a.sets.get(name, []) for x in ("--set", kv)]
-        argv = [os.path.join(bindir, exe), "--name", name] + common + (clock if participant else []) + extra + sets
+        argv = [os.path.join(bindir, exe), "--name", name] + common + (clock if participant else []) + extra + sets(name)
         procs.append(Proc(name, argv, logs, participant))
 
     for r in a.robots:
@@ -217,7 +219,7 @@ def main(argv):
         "--robots", ",".join(a.robots), "--map", os.path.join(out, "map.png"),
         "--metrics-out", os.path.join(out, "sim_metrics.json")]
     sim_argv += (["--lockstep", "--participants", ",".join(participants)] if lockstep else ["--rtf", str(rtf)])
-    sim_argv += [x for kv in a.sets.get("sim", []) for x in ("--set", kv)]
+    sim_argv += sets("sim")
     sim = Proc("sim", sim_argv, logs, False)
     known = [p.name for p in procs] + ["sim"]
     for name in a.sets:
