@@ -397,6 +397,8 @@ def main(argv):
         # long each person and door waited for a robot in its way.
         report["upsets"] = sm.get("upsets", [])
         report["actors"] = sm.get("actors", {})
+        # Every collision's start: which robot, which part, what it touched (by scenario line).
+        report["collision_events"] = sm.get("collision_events", [])
         # The sim's own clock at its end: the monitor (a best-effort LCM listener) can miss
         # the last ticks on a loaded machine.
         report["sim_seconds"] = sm.get("sim_seconds", report["sim_seconds"])

@@ -252,6 +252,11 @@ std::string Bridge::metrics_json() const {
     upsets.push_back({{"t", e.t}, {"robot", e.robot}, {"what", e.what}, {"x", e.pose.x}, {"y", e.pose.y},
                       {"speed_m_s", e.speed_m_s}, {"tilt_deg", e.tilt_rad * 180 / M_PI}});
   j["upsets"] = upsets;
+  nlohmann::json collisions = nlohmann::json::array();  // each collision's start, named (World::collisions)
+  for (const auto& e : world_.collisions())
+    collisions.push_back({{"t", e.t}, {"robot", e.robot}, {"part", e.part}, {"with", e.other}, {"x", e.x}, {"y", e.y},
+                          {"robot_x", e.pose.x}, {"robot_y", e.pose.y}, {"robot_theta", e.pose.theta}});
+  j["collision_events"] = collisions;
   const auto tr = world_.truth();  // how long people and doors stood aside for the robots
   for (const auto& p : tr.people) j["actors"][p.name] = {{"gave_way_s", p.gave_way_s}};
   for (const auto& d : tr.doors) j["actors"][d.name] = {{"gave_way_s", d.gave_way_s}};

@@ -102,6 +102,16 @@ struct UpsetEvent {
   double speed_m_s = 0, tilt_rad = 0;
 };
 
+// The start of a collision (a robot's chassis or wheel against anything but the floor and
+// cables): what it touched, by name and scenario line, so that each can be looked into.
+struct CollisionEvent {
+  double t = 0;
+  std::string robot, part;  // part: "chassis", "left wheel" or "right wheel"
+  std::string other;        // e.g. "chair leg at lab.yaml:40", "person alice", "robot joh"
+  double x = 0, y = 0;      // the contact point
+  Pose2 pose;               // the robot's
+};
+
 struct Metrics {
   double t = 0;
   LitterCounts litter;

@@ -149,6 +149,7 @@ World::Impl::~Impl() {
 void World::Impl::buildStatic() {
   dSpaceSetCleanup(static_space, 1);
   dSpaceSetCleanup(space, 1);
+  int obstacle = 0;
   for (const auto& b : plan->boxes()) {
     dGeomID g = dCreateBox(static_space, b.size.x, b.size.y, b.z1 - b.z0);
     dGeomSetPosition(g, b.center.x, b.center.y, (b.z0 + b.z1) / 2);
@@ -156,14 +157,14 @@ void World::Impl::buildStatic() {
     dRFromAxisAndAngle(R, 0, 0, 1, b.heading);
     dGeomSetRotation(g, R);
     const bool cable = b.kind == ObstacleKind::Cable;
-    dGeomSetData(g, tag({cable ? GeomTag::Cable : GeomTag::Static}));
+    dGeomSetData(g, tag({cable ? GeomTag::Cable : GeomTag::Static, -1, -1, -1, obstacle++}));
     dGeomSetCategoryBits(g, cable ? kCatCable : kCatStatic);
     dGeomSetCollideBits(g, kCatRobot);
   }
   for (const auto& c : plan->cylinders()) {
     dGeomID g = dCreateCylinder(static_space, c.radius, c.z1 - c.z0);
     dGeomSetPosition(g, c.center.x, c.center.y, (c.z0 + c.z1) / 2);
-    dGeomSetData(g, tag({GeomTag::Static}));
+    dGeomSetData(g, tag({GeomTag::Static, -1, -1, -1, obstacle++}));
     dGeomSetCategoryBits(g, kCatStatic);
     dGeomSetCollideBits(g, kCatRobot);
   }
@@ -228,7 +229,8 @@ void World::Impl::nearCallback(dGeomID a, dGeomID b) {
   const double now = static_cast<double>(steps) * dt;
   // Body contacts (chassis or wheels, against anything but the floor and cables lying on
   // it) are collisions; the bumper's are the bump sensor's.
-  auto record = [&](RobotRt& r, GeomTag::Kind kind, dGeomID other, GeomTag::Kind other_kind) {
+  auto record = [&](RobotRt& r, const GeomTag& self, dGeomID other, const GeomTag& other_tag) {
+    const GeomTag::Kind kind = self.kind, other_kind = other_tag.kind;
     if (kind == GeomTag::Bumper) {
       r.bump = true;
       for (int i = 0; i < n; ++i) {
@@ -238,12 +240,17 @@ void World::Impl::nearCallback(dGeomID a, dGeomID b) {
       }
     } else if ((kind == GeomTag::Chassis || kind == GeomTag::Wheel) && other_kind != GeomTag::Cable) {
       auto it = r.last_contact.find(other);
-      if (it == r.last_contact.end() || now - it->second > 0.1) ++r.collisions;
+      if (it == r.last_contact.end() || now - it->second > 0.1) {
+        ++r.collisions;
+        const char* part = kind == GeomTag::Chassis ? "chassis" : self.side == 0 ? "left wheel" : "right wheel";
+        const int i = static_cast<int>(&r - robots.data());
+        collision_events.push_back({now, r.spec.name, part, describe(other_tag), c[0].geom.pos[0], c[0].geom.pos[1], pose(i)});
+      }
       r.last_contact[other] = now;
     }
   };
-  record(R, ta->kind, b, tb->kind);
-  if (tb->robot >= 0) record(robots[static_cast<size_t>(tb->robot)], tb->kind, a, ta->kind);
+  record(R, *ta, b, *tb);
+  if (tb->robot >= 0) record(robots[static_cast<size_t>(tb->robot)], *tb, a, *ta);
 }
 
 Pose2 World::Impl::pose(int i) const {
@@ -456,6 +463,35 @@ void World::Impl::checkUpsets() {
 }
 
 const std::vector<UpsetEvent>& World::upsets() const { return impl_->upset_events; }
+const std::vector<CollisionEvent>& World::collisions() const { return impl_->collision_events; }
+
+std::string World::Impl::describe(const GeomTag& t) const {
+  switch (t.kind) {
+    case GeomTag::Static: {
+      const auto& boxes = plan->boxes();
+      const auto i = static_cast<size_t>(t.obstacle);
+      if (i < boxes.size()) {
+        const auto& b = boxes[i];
+        return std::string(obstacleName(b.kind)) + (b.where.empty() ? "" : " at " + b.where);
+      }
+      const auto& cy = plan->cylinders().at(i - boxes.size());
+      return std::string(obstacleName(cy.kind)) + (cy.where.empty() ? "" : " at " + cy.where);
+    }
+    case GeomTag::Door:
+      return "door " + scenario.doors.at(static_cast<size_t>(t.actor)).name;
+    case GeomTag::Person:
+      return "person " + scenario.people.at(static_cast<size_t>(t.actor)).name;
+    case GeomTag::Chassis:
+    case GeomTag::Wheel:
+    case GeomTag::Caster:
+    case GeomTag::Bumper:
+      return "robot " + robots.at(static_cast<size_t>(t.robot)).spec.name;
+    case GeomTag::Floor:
+    case GeomTag::Cable:
+      break;
+  }
+  return "floor";
+}
 
 const std::vector<Pose2>& World::path(int robot) const { return impl_->robot(robot).path; }
 const FloorPlan& World::floorPlan() const { return *impl_->plan; }

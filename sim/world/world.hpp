@@ -89,6 +89,7 @@ class World {
   Metrics metrics() const;
   // Robots thrown or tipped over so far (types.hpp UpsetEvent): a physics defect each.
   const std::vector<UpsetEvent>& upsets() const;
+  const std::vector<CollisionEvent>& collisions() const;  // in time order
   // The planar path each robot took (sampled every 0.1 s).
   const std::vector<Pose2>& path(int robot) const;
   // Top-down picture: walls, furniture, doors, people, litter, robots and their paths.

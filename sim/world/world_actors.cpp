@@ -44,12 +44,13 @@ void World::Impl::buildActors() {
     people.push_back(a);
   }
   for (const auto& d : scenario.doors) {
+    const int index = static_cast<int>(doors.size());
     Actor a;
     a.body = dBodyCreate(world);
     dBodySetKinematic(a.body);
     a.geom = dCreateBox(space, d.width, d.thickness, d.height);
     dGeomSetBody(a.geom, a.body);
-    dGeomSetData(a.geom, tag({GeomTag::Door}));
+    dGeomSetData(a.geom, tag({GeomTag::Door, -1, -1, index}));
     dGeomSetCategoryBits(a.geom, kCatActor);
     dGeomSetCollideBits(a.geom, kCatRobot);
     a.open = doorOpenAt(d, 0.0);

@@ -30,7 +30,8 @@ struct GeomTag {
   enum Kind { Floor, Static, Cable, Door, Person, Chassis, Wheel, Caster, Bumper } kind;
   int robot = -1;  // owner for robot parts
   int side = -1;   // wheel side
-  int actor = -1;  // a person's index
+  int actor = -1;  // a person's or a door's index
+  int obstacle = -1;  // a static obstacle's: into the plan's boxes, then its cylinders
 };
 
 // One robot's bodies and run-time state (robot_body.cpp builds it).
@@ -103,6 +104,8 @@ struct World::Impl {
   void updateFaults();
   std::vector<UpsetEvent> upset_events;
   void checkUpsets();
+  std::vector<CollisionEvent> collision_events;
+  std::string describe(const GeomTag& t) const;  // what a collision was with, by name
   std::vector<WhiskerReading> whiskerReadings(int robot) const;
 
   explicit Impl(Scenario s);

@@ -123,6 +123,27 @@ TEST(Contacts, ARobotFasterThanAnythingCanDriveItIsNamedAsThrown) {
   EXPECT_GT(w.metrics().robots[0].max_speed_m_s, 1.5);
 }
 
+// A collision is named by what was touched and where the scenario puts it, once per
+// contact however long it lasts, so that a run's collisions can each be looked into.
+TEST(Contacts, ACollisionIsNamedOnceWithWhatWasTouched) {
+  World w(test::room(6, "poles:\n  - {center: [3.5, 3.0], radius: 0.05}\n"
+                        "robots:\n  - {name: flo, kind: flo, pose: [2.5, 3.0, 0]}\n"));
+  w.advance(1.0);
+  EXPECT_TRUE(w.collisions().empty());  // standing on the floor is no collision
+  w.setWheelCommand(0, 4.0, 4.0);  // 0.2 m/s east, into the pole
+  w.advance(6.0);                  // and on pushing against it
+  ASSERT_EQ(w.collisions().size(), 1u);
+  const CollisionEvent& e = w.collisions()[0];
+  EXPECT_EQ(e.robot, "flo");
+  EXPECT_EQ(e.part, "chassis");
+  EXPECT_EQ(e.other.rfind("pole at room.yaml:10", 0), 0u) << e.other;
+  EXPECT_NEAR(e.x, 3.45, 0.02);  // the pole's west face
+  EXPECT_NEAR(e.y, 3.0, 0.05);
+  EXPECT_GT(e.t, 1.0);
+  EXPECT_LT(e.pose.x, 3.45);
+  EXPECT_EQ(w.metrics().robots[0].collisions, 1);
+}
+
 TEST(Contacts, FootprintDistances) {
   const Footprint f{{1, 1, M_PI / 2}, 0.2, 0.1};  // 0.2 along +y, 0.1 along x
   EXPECT_NEAR(distanceTo(f, {1, 1.5}), 0.3, 1e-12);
