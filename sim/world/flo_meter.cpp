@@ -49,7 +49,8 @@ std::vector<P2> grown(const StaticBox& b, double g) {
 
 FloMeter::FloMeter(const World& world, int robot, FloMeterConfig cfg) : cfg_(cfg), robot_(robot) {
   const FloorPlan& plan = world.floorPlan();
-  auto open_floor = [&](double x, double y) { return plan.reachable(x, y) && plan.clearance(x, y) > 0.02; };
+  // Through open doors: a corridor Flo gets into has real walls and corners.
+  auto open_floor = [&](double x, double y) { return plan.reachableThroughDoors(x, y) && plan.clearance(x, y) > 0.02; };
   auto add = [&](True t) {
     for (const auto& o : true_)
       if (o.kind == t.kind && std::hypot(o.x - t.x, o.y - t.y) < 0.05 && o.kind != "wall") return;
@@ -133,6 +134,20 @@ FloMeter::FloMeter(const World& world, int robot, FloMeterConfig cfg) : cfg_(cfg
     t.door = static_cast<int>(k);
     true_.push_back(t);
   }
+  // Which side of a door each is on: a whisker on one side of a wall passes nothing on the
+  // other (the corridor's corners stand 0.11 m behind the lab's north wall).
+  for (auto& t : true_) {
+    // A point's surroundings, or a wall side's along its length (furniture may stand at
+    // its middle: the west wall's is behind a cabinet).
+    const double len = t.kind == "wall" ? std::hypot(t.x2 - t.x, t.y2 - t.y) : 0.0;
+    bool lab = false;
+    for (double u = 0; u <= len && !lab; u += 0.1) {
+      const double x = len > 0 ? t.x + u / len * (t.x2 - t.x) : t.x, y = len > 0 ? t.y + u / len * (t.y2 - t.y) : t.y;
+      for (double dx : {-0.08, 0.0, 0.08})
+        for (double dy : {-0.08, 0.0, 0.08}) lab = lab || plan.reachable(x + dx, y + dy);
+    }
+    t.behind_door = !lab;
+  }
 }
 
 void FloMeter::sample(const World& world) {
@@ -177,7 +192,9 @@ void FloMeter::sample(const World& world) {
   }
 
   if (contacts.empty()) return;
+  const bool behind_door = !world.floorPlan().reachable(p.x, p.y);
   for (auto& l : true_) {
+    if (l.kind != "door" && l.behind_door != behind_door) continue;  // a door is on both sides
     for (const auto& q : contacts) {
       if (l.kind == "pole") {
         if (std::hypot(q.x - l.x, q.y - l.y) <= l.radius + cfg_.pole_pass) l.passed = true;
@@ -209,8 +226,9 @@ bool FloMeter::report(const World& world, const std::string& kind, double rel_x,
   ++count.reported;
   True* best = nullptr;
   double best_d = std::numeric_limits<double>::infinity();
+  const bool behind_door = !world.floorPlan().reachable(p.x, p.y);
   for (auto& l : true_) {
-    if (l.kind != kind) continue;
+    if (l.kind != kind || (l.kind != "door" && l.behind_door != behind_door)) continue;
     const double d = kind == "wall" ? segDist({x, y}, {l.x, l.y}, {l.x2, l.y2}) : std::hypot(x - l.x, y - l.y);
     if (d < best_d) best_d = d, best = &l;
   }

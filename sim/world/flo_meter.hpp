@@ -57,6 +57,7 @@ class FloMeter {
     double radius = 0;                    // poles
     int door = -1;                        // doors: index in the scenario
     bool passed = false, reported = false;
+    bool behind_door = false;             // on floor reached only through a door (the corridor)
     double lo = 1e9, hi = -1e9;           // walls: the span of contacts along the side
   };
   const std::vector<True>& truth() const { return true_; }

@@ -103,6 +103,7 @@ FloorPlan::FloorPlan(const Scenario& s, double resolution_m) : res_(resolution_m
   for (const auto& c : cylinders_)
     cv::circle(free, toPx({c.center.x, c.center.y}), static_cast<int>(std::lround(c.radius / res_ * 16)), cv::Scalar(0),
                cv::FILLED, cv::LINE_8, 4);
+  const cv::Mat free_open = free.clone();  // with every door open
   for (const auto& d : s.doors) {  // a closed door is part of its wall
     const cv::Point2d a(d.hinge.x, d.hinge.y);
     const cv::Point2d b = a + cv::Point2d(std::cos(d.closed_heading), std::sin(d.closed_heading)) * d.width;
@@ -119,19 +120,20 @@ FloorPlan::FloorPlan(const Scenario& s, double resolution_m) : res_(resolution_m
   clearance_ *= res_;
   wall_distance_ *= res_;
 
-  reachable_ = cv::Mat(rows_, cols_, CV_8U, cv::Scalar(0));
-  if (!s.robots.empty()) {
-    int c = 0, r = 0;
-    if (cell(s.robots.front().pose.x, s.robots.front().pose.y, c, r) && free.at<uint8_t>(r, c)) {
-      cv::Mat mask(rows_ + 2, cols_ + 2, CV_8U, cv::Scalar(0));
-      cv::Mat work = free.clone();
-      cv::floodFill(work, mask, cv::Point(c, r), cv::Scalar(128), nullptr, cv::Scalar(0), cv::Scalar(0),
-                    4 | cv::FLOODFILL_MASK_ONLY | (255 << 8));
-      reachable_ = mask(cv::Rect(1, 1, cols_, rows_)).clone();
-    }
-  } else {
-    reachable_ = free.clone();
-  }
+  reachable_ = reachableFrom(s, free);
+  through_doors_ = reachableFrom(s, free_open);
+}
+
+cv::Mat FloorPlan::reachableFrom(const Scenario& s, const cv::Mat& free) const {
+  if (s.robots.empty()) return free.clone();
+  int c = 0, r = 0;
+  if (!cell(s.robots.front().pose.x, s.robots.front().pose.y, c, r) || !free.at<uint8_t>(r, c))
+    return cv::Mat(rows_, cols_, CV_8U, cv::Scalar(0));
+  cv::Mat mask(rows_ + 2, cols_ + 2, CV_8U, cv::Scalar(0));
+  cv::Mat work = free.clone();
+  cv::floodFill(work, mask, cv::Point(c, r), cv::Scalar(128), nullptr, cv::Scalar(0), cv::Scalar(0),
+                4 | cv::FLOODFILL_MASK_ONLY | (255 << 8));
+  return mask(cv::Rect(1, 1, cols_, rows_)).clone();
 }
 
 bool FloorPlan::cell(double x, double y, int& c, int& r) const {
@@ -148,6 +150,11 @@ double FloorPlan::clearance(double x, double y) const {
 double FloorPlan::wallDistance(double x, double y) const {
   int c, r;
   return cell(x, y, c, r) ? wall_distance_.at<float>(r, c) : 0.0;
+}
+
+bool FloorPlan::reachableThroughDoors(double x, double y) const {
+  int c = 0, r = 0;
+  return cell(x, y, c, r) && through_doors_.at<uint8_t>(r, c) != 0;
 }
 
 bool FloorPlan::reachable(double x, double y) const {

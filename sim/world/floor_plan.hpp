@@ -46,6 +46,9 @@ class FloorPlan {
   double wallDistance(double x, double y) const;
   // On the floor connected to the first robot's start (or any free floor without robots).
   bool reachable(double x, double y) const;
+  // The same with every door open: the floor a robot can get to while a door stands open
+  // (the corridor behind the lab's), whose walls and corners are as real as the room's.
+  bool reachableThroughDoors(double x, double y) const;
   // The obstacle whose footprint contains (x, y) grown by `margin`, or nullptr.
   std::string obstacleAt(double x, double y, double margin) const;
 
@@ -58,11 +61,12 @@ class FloorPlan {
 
  private:
   bool cell(double x, double y, int& c, int& r) const;
+  cv::Mat reachableFrom(const Scenario& s, const cv::Mat& free) const;  // flood fill from the first robot
   std::vector<StaticBox> boxes_;
   std::vector<StaticCylinder> cylinders_;
   double res_, x0_, y0_;
   int cols_, rows_;
-  cv::Mat clearance_, wall_distance_, reachable_;  // CV_32F metres, CV_32F metres, CV_8U
+  cv::Mat clearance_, wall_distance_, reachable_, through_doors_;  // CV_32F metres, CV_32F metres, CV_8U, CV_8U
 };
 
 }  // namespace cleaning::sim

@@ -89,6 +89,27 @@ TEST(FloMeter, TheRoomsTruthIsFourInnerCornersAndFourWalls) {
   EXPECT_EQ(s.all.passed, 0);  // no whisker has touched anything yet
 }
 
+// The corridor behind the lab's door has corners of its own, 0.11 m behind the lab's north
+// wall: real for a Flo that went through the door, nothing for one in the lab.
+TEST(FloMeter, CorridorFeaturesCountOnlyForAFloInTheCorridor) {
+  World w(loadScenario(test::scenarioPath("lab.yaml")));
+  FloMeter m(w, 0);
+  auto find = [&](const char* kind, double x, double y) -> const FloMeter::True* {
+    for (const auto& l : m.truth())
+      if (l.kind == kind && std::hypot(l.x - x, l.y - y) < 0.03) return &l;
+    return nullptr;
+  };
+  const auto* corridor = find("inner_corner", 6.56, 8.06);
+  const auto* lab = find("inner_corner", 0.06, 7.94);
+  ASSERT_NE(corridor, nullptr);
+  ASSERT_NE(lab, nullptr);
+  EXPECT_TRUE(corridor->behind_door);
+  EXPECT_FALSE(lab->behind_door);
+  // Flo at its start (0.6, 1.5) facing north (+y): forward is +y, left is -x.
+  EXPECT_FALSE(m.report(w, "inner_corner", 8.06 - 1.5, 0.6 - 6.56));  // the corridor's, from the lab
+  EXPECT_TRUE(m.report(w, "inner_corner", 7.94 - 1.5, 0.6 - 0.06));   // the lab's own
+}
+
 TEST(FloMeter, WallDistanceAgainstTruthAlongAStraightWall) {
   // Facing -x at 0.34 m from the south wall: it is on the left, 0.29 m from the centre...
   // (0.34 - 0.05). Driving straight at 0.2 m/s for 4 s: 2 s to settle, then samples.

@@ -57,6 +57,18 @@ TEST(Scenario, LabHasHundredsOfParticlesAlongWallsAndOnOpenFloor) {
   EXPECT_GT(w.scenario().cables.size(), 0u);
 }
 
+// The corridor behind the lab's door: not the lab's floor (no litter is placed there),
+// but floor a robot gets to through the open door (its walls are landmarks Flo may feel).
+TEST(Scenario, TheCorridorIsReachableOnlyThroughTheDoor) {
+  World w(loadScenario(test::scenarioPath("lab.yaml")));
+  const auto& plan = w.floorPlan();
+  EXPECT_TRUE(plan.reachable(5.0, 1.0));
+  EXPECT_TRUE(plan.reachableThroughDoors(5.0, 1.0));
+  EXPECT_FALSE(plan.reachable(8.0, 9.0));  // the corridor
+  EXPECT_TRUE(plan.reachableThroughDoors(8.0, 9.0));
+  EXPECT_FALSE(plan.reachableThroughDoors(5.0, 9.0));  // beyond the corridor's end wall at x 6.5
+}
+
 TEST(Scenario, LitterPlacementDependsOnSeed) {
   Scenario a = loadScenario(test::scenarioPath("lab.yaml"));
   Scenario b = a;
