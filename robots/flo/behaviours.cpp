@@ -57,17 +57,22 @@ class LeftWallFd final : public abba::FeatureDetector {
 };
 
 // FrontHit: a front whisker bent past the hit deflection (its confidence grows with the
-// bend), or an echo right in front (a thin leg the whiskers straddle); held hit_hold_s.
+// bend), or an echo right in front that no front whisker feels (a thin leg the whiskers
+// straddle); held hit_hold_s. Where a front whisker touches, its bend is the measure: the
+// echo of a wall a whisker already feels is Follow's inner corner, which it turns round
+// (counting it as a hit made Stop take over at 15 of seed 1's 18 corners).
 class FrontHitFd final : public abba::FeatureDetector {
  public:
   explicit FrontHitFd(Blackboard& bb) : bb_(bb) {}
   double update(const abba::FdContext&) override {
     double c = 0;
+    bool felt = false;
     if (bb_.s.whiskers_valid) {
       const double d = std::max(bb_.s.front_left.deflection, bb_.s.front_right.deflection);
+      felt = d > bb_.cfg.whisker_touch;
       if (d > bb_.cfg.front_hit) c = std::min(1.0, 0.6 + d);
     }
-    if (bb_.sonar_min(0.0, 0.3) < bb_.cfg.front_sonar_hit) c = std::max(c, 0.9);
+    if (!felt && bb_.sonar_min(0.0, 0.3) < bb_.cfg.front_sonar_hit) c = std::max(c, 0.9);
     if (c > 0.5) {
       bb_.last_front_hit_t = bb_.s.t;
       last_c_ = c;
