@@ -37,7 +37,7 @@ dump:
   turn_rate_rad_s: 1.0
   min_travel_m: 0.55
   max_travel_m: 2.0               # without open floor by then: turn and try another line
-  leg_distance_m: 0.0             # begun nearer than this to a leg the wheel guard felt (a desk's: 1.6, longer than its leg spacing): follow on first (0: off)
+  leg_distance_m: 2.0             # begun nearer than this to the last leg felt between Flo and the wall (a desk over it: longer than its leg spacing): follow on first (0: off; it was, and seeds 2 and 3 drove under desks into chairs)
   clear_max_s: 20.0               # following on past legs at most this long
   give_up_s: 40.0                 # still none this long after the dump began (a corridor): keep the load, sweep on (0: never)
   sonar_clearance_m: 0.6

@@ -7,10 +7,11 @@ namespace flo {
 void WheelGuard::update(double x, double y, double theta, bool wall, bool front_touch, double front_m) {
   const double c = std::cos(theta), s = std::sin(theta);
   const double clear = cfg_.wheel_reach + cfg_.clearance;
-  if (cfg_.enabled && wall && front_touch && cfg_.mount_y + front_m < clear) {
+  if (wall && front_touch && cfg_.mount_y + front_m < clear) {
     const double bx = cfg_.mount_x, by = cfg_.mount_y + front_m;
-    pts_.push_back({x + c * bx - s * by, y + s * bx + c * by});
-    felt_ = true, last_x_ = pts_.back().x, last_y_ = pts_.back().y;
+    // The last such leg is kept either way: a dump must not turn out beside it (DumpLitter).
+    felt_ = true, last_x_ = x + c * bx - s * by, last_y_ = y + s * bx + c * by;
+    if (cfg_.enabled) pts_.push_back({last_x_, last_y_});
     if (pts_.size() > 64) pts_.erase(pts_.begin());  // a long near surface: its latest part matters
   }
   advice_ = Advice::None;

@@ -11,7 +11,7 @@
 namespace flo {
 
 struct WheelGuardConfig {
-  bool enabled = false;                   // off: nothing is remembered, Follow is as without it
+  bool enabled = false;                   // off: no advice (Follow is as without it); only the last leg is kept
   double mount_x = 0.12, mount_y = 0.18;  // the left front whisker (robot frame, pointing left)
   double wheel_reach = 0.22;              // m: the left wheel's outer edge from the centre
   double clearance = 0.02;                // m kept between the wheel's edge and what the whisker felt
@@ -31,8 +31,9 @@ class WheelGuard {
   // Hold: all that is ahead clears it (keep the heading until it is passed); None: nothing.
   Advice advice() const { return advice_; }
   void clear() { pts_.clear(), advice_ = Advice::None; }
-  // Whether anything was ever remembered, and the last such point (odometry frame): legs
-  // along a wall are a desk's, whose chairs a dump must not drive into.
+  // Whether a leg between Flo and the wall was ever felt, and the last one (odometry frame),
+  // enabled or not: legs along a wall are a desk's, whose legs and chairs a dump must not
+  // drive into.
   bool felt() const { return felt_; }
   double last_x() const { return last_x_; }
   double last_y() const { return last_y_; }
