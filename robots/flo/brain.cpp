@@ -88,6 +88,8 @@ Command Brain::step(const Sensors& s) {
   in.fl_touch = s.whiskers_valid && s.front_left.deflection > bb_.cfg.whisker_touch;
   in.fr_touch = s.whiskers_valid && s.front_right.deflection > bb_.cfg.whisker_touch;
   in.fl_m = s.front_left.distance_m, in.fr_m = s.front_right.distance_m;
+  // Wedged, and for a window after (the monitor notices it anew each window while it lasts).
+  in.slipping = s.t - last_wedged_t_ < 2 * StuckMonitorConfig{}.window_s;
   landmarks_ = detector_.update(in);
 
   bb_.cmd = Command{};
@@ -114,6 +116,7 @@ Command Brain::step(const Sensors& s) {
   if (fresh) last_sonar_ = s.sonar_range;
   if (stuck_.update(s.t, s.x, s.y, s.theta, s.sonar_angle, fresh ? s.sonar_range : std::vector<double>{}, s.sonar_max) &&
       s.t >= backout_until_) {
+    last_wedged_t_ = s.t;
     backout_until_ = s.t + bb_.cfg.backout_s;
     ++wedged_;
     stuck_.reset();

@@ -65,6 +65,7 @@ class Brain {
   double escape_turn_ = M_PI / 2;  // how far right to turn (open_side.hpp)
   std::uint64_t islands_ = 0, doors_left_ = 0, wedged_ = 0;
   StuckMonitor stuck_;
+  double last_wedged_t_ = -1e9;  // the last wedge the monitor noticed (backing out or not)
   double backout_until_ = -1;
   std::vector<double> last_sonar_;
 

@@ -25,6 +25,10 @@ std::vector<Landmark> LandmarkDetector::update(const Input& in) {
     last_x_ = in.x, last_y_ = in.y;
     first_ = false;
   }
+  if (in.slipping) {  // odometry's motion is not Flo's: neither travel nor contacts
+    last_x_ = in.x, last_y_ = in.y;
+    return {};
+  }
   s_ += std::hypot(in.x - last_x_, in.y - last_y_);
   last_x_ = in.x, last_y_ = in.y;
   std::vector<Landmark> out;

@@ -62,6 +62,9 @@ class LandmarkDetector {
     bool front_contact = false;       // a front whisker touches
     bool fl_touch = false, fr_touch = false;  // the front whiskers, each
     double fl_m = 0, fr_m = 0;        // their distances along the whisker (m, forward)
+    // The wheels slip (StuckMonitor): odometry moves while Flo does not, so each touch of
+    // the same thing would look like a new landmark elsewhere; nothing is recognised.
+    bool slipping = false;
   };
   // One control tick; returns what was recognised in it.
   std::vector<Landmark> update(const Input& in);

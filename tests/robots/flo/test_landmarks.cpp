@@ -151,6 +151,25 @@ TEST(Landmarks, ALegBetweenTheWhiskerAndTheWallIsAPole) {
   EXPECT_NEAR(p->x, 0.86 + 0.12, 0.01);
 }
 
+TEST(Landmarks, NothingIsRecognisedWhileTheWheelsSlip) {
+  // The leg of the test above, felt while the stuck monitor says the wheels slip: odometry
+  // runs on, Flo stands; then driving on normally, the wall is still reported.
+  Track r;
+  double x = 0, y = 0.71;
+  r.follow(x, y, 0.0, 0.86);
+  for (double s = 0; s < 0.04; s += 0.002, x += 0.002) {
+    LandmarkDetector::Input in;
+    in.x = x, in.y = y, in.filter_valid = true, in.d = 0.29;
+    in.front_touch = in.rear_touch = true;
+    in.front_m = 0.06, in.rear_m = 0.11;
+    in.slipping = true;
+    r.step(in);
+  }
+  r.follow(x, y, 0.0, 0.3);
+  EXPECT_EQ(r.count("pole"), 0);
+  EXPECT_EQ(r.count("wall"), 1);
+}
+
 TEST(Landmarks, AReadingNearerOverMoreThanALegIsNotAPole) {
   // A box 40 cm wide in front of the wall: too wide for a leg.
   Track r;
