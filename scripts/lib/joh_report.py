@@ -12,7 +12,8 @@ sim_metrics.json (paper section 2: Flo announces piles, Joh places and vacuums t
 - flo_pose_error_m: the vision server's Flo position relative to Joh (VISION_FLO, visible,
   within Joh's flo.max_range_m: the sightings Joh uses; flo_pose_error_all_m: all of them)
   against the truth at the frame's time (interpolated), median and 95th percentile; and
-  flo_heading_error_deg, the server's heading of Flo against the truth.
+  flo_heading_error_deg, the server's heading of Flo against the truth. flo_false_sightings:
+  those of Joh's sightings more than 0.5 m off Flo; flo_pose_error_true_m: the error of the rest.
 - bumps: presses of Joh's bumper (BUMP_JOH rising edges more than 1 s after the last press).
 - time_by_cm_s: where Joh's time goes, seconds per active CM (ABBA_STATE_JOH at 10 Hz, ""
   when none); fd_true_fraction: the share of those states in which each FD was above 0.5
@@ -135,6 +136,11 @@ def analyse(out, build_dir):
                 errs.append(e)
                 herrs.append(abs(math.degrees(math.remainder(h - (f[2] - j[2]), 2 * math.pi))))
     res["flo_pose_error_m"] = {"median": _pct(errs, 0.5), "p95": _pct(errs, 0.95), "samples": len(errs)}
+    # The finder's mistakes within that range (more than 0.5 m off Flo: a desk's or a chair's
+    # pattern taken for the marker), and the accuracy of the sightings that were Flo.
+    good = [e for e in errs if e <= 0.5]
+    res["flo_false_sightings"] = len(errs) - len(good)
+    res["flo_pose_error_true_m"] = {"median": _pct(good, 0.5), "p95": _pct(good, 0.95), "samples": len(good)}
     # Every visible pose the server sent, the finder's mistakes beyond Joh's range included.
     res["flo_pose_error_all_m"] = {"median": _pct(all_errs, 0.5), "p95": _pct(all_errs, 0.95), "samples": len(all_errs)}
     # The vision server's heading of Flo as it comes (Joh resolves its 90-degree turns).
