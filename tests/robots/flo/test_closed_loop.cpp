@@ -31,6 +31,8 @@ void report(const char* what, WorldLoop& loop) {
                 p.size, flo::test::wall_distance(loop.world().scenario(), p.x, p.y),
                 loop.world().floorPlan().clearance(p.x, p.y));
   std::printf("  collisions (body or wheels touching anything but the floor): %d\n", st.collisions);
+  for (const auto& e : loop.world().collisions())
+    std::printf("    %.2f s %s against %s at (%.2f, %.2f)\n", e.t, e.part.c_str(), e.other.c_str(), e.x, e.y);
   std::printf("  wall-zone litter in piles: %d of %d (%.1f%%)\n", wall_zone_in_piles(loop), m.litter.wall_zone_initial,
               100.0 * wall_zone_in_piles(loop) / m.litter.wall_zone_initial);
   const auto ms = loop.meter().summary();
