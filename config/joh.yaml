@@ -84,6 +84,7 @@ flo:
   dump_timeout_s: 45.0
   place_wait_s: 3.0
   place_window_s: 2.0
+  max_turn_rad_s: 1.0             # Flo's fastest turn (dump.turn_rate_rad_s): its heading is carried on at most this fast
   max_range_m: 2.4               # farther "sightings" of Flo are the marker finder's mistakes (it holds Flo to ~2.5 m)
   follow_m: 1.8                   # FollowFlo keeps Flo this far ahead (the marker is tracked to ~2.5 m)
   track_near_m: 1.0

@@ -76,6 +76,7 @@ struct JohConfig {
   double place_wait_s = 3.0;        // wait this long for Flo's poses around the report's time
   double place_window_s = 2.0;      // poses of Flo within this before the report are averaged
   double flo_max_range_m = 2.7;     // sightings of Flo farther than this are the finder's mistakes
+  double flo_max_turn = 1.0;        // rad/s: Flo's fastest turn (its dump's), for carrying its heading on
   double follow_m = 1.8;            // FollowFlo keeps Flo this far ahead
   double track_near_m = 1.0;        // closer to Flo than this: back away while tracking
   // Piles.

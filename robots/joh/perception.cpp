@@ -125,6 +125,17 @@ void Perception::on_flo(const cleaning::flo_pose_t& m, double now_s) {
   if (!flo_.empty() && ft - flo_.back().t < 1.5 && ft > flo_.back().t) {
     const FloSighting& prev = flo_.back();
     double pred = prev.odom.theta;
+    // Turning on the spot (its dump), Flo turns up to 1 rad/s, and Joh's sightings can be a
+    // second apart: the heading is carried on at the rate of the last two (at most
+    // flo.max_turn_rad_s), or a 90-degree turn of the marker is taken for Flo's.
+    if (flo_.size() >= 2) {
+      const FloSighting& pp = flo_[flo_.size() - 2];
+      if (prev.t - pp.t > 0.05 && prev.t - pp.t < 1.5) {
+        const double rate = std::clamp(wrap(prev.odom.theta - pp.odom.theta) / (prev.t - pp.t), -cfg_.flo_max_turn,
+                                       cfg_.flo_max_turn);
+        pred = wrap(prev.odom.theta + rate * (ft - prev.t));
+      }
+    }
     // Travel over a second or more (the positions are good to a few centimetres).
     for (auto it = flo_.rbegin(); it != flo_.rend(); ++it) {
       if (ft - it->t < 1.0) continue;

@@ -269,6 +269,23 @@ TEST(Perception, FlosHeadingTurnedByTheSquareMarkerIsResolvedByItsTravel) {
   EXPECT_NEAR(wrap(per.last_flo()->odom.theta - (M_PI / 2 + 0.6)), 0.0, 1e-9);
 }
 
+TEST(Perception, FlosHeadingIsCarriedOnAtItsTurnRateBetweenSparseSightings) {
+  const JohConfig c = config();
+  Perception per(c);
+  for (int k = 0; k <= 800; ++k) per.on_odometry(k * 10'000, {0, 0, 0});
+  per.update(8.0);
+  // Flo 2 m ahead drives to Joh's left (+y) at 0.2 m/s: heading +pi/2, from its travel.
+  for (int k = 0; k < 9; ++k) per.on_flo(flo_seen(1'000'000 + k * 500'000, 2.0, 0.1 * k, M_PI / 2), 8.0);
+  // Then it turns on the spot at 0.9 rad/s (its dump); Joh sees it at 5.3 and 5.6 s, then
+  // not until 6.6 s, when the server gives the marker's heading turned by -90 degrees.
+  per.on_flo(flo_seen(5'300'000, 2.0, 0.8, M_PI / 2 + 0.27), 8.0);
+  per.on_flo(flo_seen(5'600'000, 2.0, 0.8, M_PI / 2 + 0.54), 8.0);
+  per.on_flo(flo_seen(6'600'000, 2.0, 0.8, 1.44), 8.0);
+  // Nearest to the last heading (pi/2 + 0.54) would be the marker's 1.44; at the turn's
+  // rate it is pi/2 + 1.44.
+  EXPECT_NEAR(wrap(per.last_flo()->odom.theta - (M_PI / 2 + 1.44)), 0.0, 1e-9);
+}
+
 // The network's rules on scripted inputs: which CM Joh's network selects.
 class JohNetwork : public ::testing::Test {
  protected:
