@@ -40,6 +40,7 @@ dump:
   leg_distance_m: 2.0             # begun nearer than this to the last leg felt between Flo and the wall (a desk over it: longer than its leg spacing): follow on first (0: off; it was, and seeds 2 and 3 drove under desks into chairs)
   clear_max_s: 20.0               # following on past legs at most this long
   give_up_s: 40.0                 # still none this long after the dump began (a corridor): keep the load, sweep on (0: never)
+  lift_s: 1.2                     # held still once the brush is lifted: it spins down from 20 rad/s (the drive's ramp) and lets go of its load below 1 rad/s, 0.96 s later; turning back meanwhile left the pile 0.18 m from where Flo reports it
   sonar_clearance_m: 0.6
   front_block_m: 0.35
 seek:

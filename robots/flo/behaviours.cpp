@@ -217,11 +217,18 @@ class DumpCm final : public abba::CompetenceModule {
         pile_y_ = s.y + st * c.brush_x + ct * c.brush_y;
         pile_t_ = s.t;
         ++bb_.dumps;
-        phase_ = Phase::TurnBack;
-        turn_.start(s.theta);
-        turned_ = 0;
+        phase_ = Phase::Lift;
         break;
       }
+      case Phase::Lift:
+        // Still, until the brush has spun down and let go where pile_x_, pile_y_ says.
+        bb_.tool = 0;
+        if (s.t - pile_t_ >= c.dump_lift_s) {
+          phase_ = Phase::TurnBack;
+          turn_.start(s.theta);
+          turned_ = 0;
+        }
+        break;
       case Phase::TurnBack:
         turned_ = turn_.update(s.theta);
         bb_.cmd.w = c.dump_turn_rate;
@@ -247,7 +254,7 @@ class DumpCm final : public abba::CompetenceModule {
     const auto& g = bb_.guard;
     return g.felt() && std::hypot(bb_.s.x - g.last_x(), bb_.s.y - g.last_y()) < bb_.cfg.dump_leg_distance;
   }
-  enum class Phase { Idle, Clear, TurnAway, DriveOut, Dump, TurnBack };
+  enum class Phase { Idle, Clear, TurnAway, DriveOut, Dump, Lift, TurnBack };
   Blackboard& bb_;
   abba::FdId timer_;
   Phase phase_ = Phase::Idle;

@@ -39,6 +39,7 @@ FloConfig FloConfig::load(pal::Params& p) {
   c.dump_leg_distance = p.get<double>("dump.leg_distance_m", c.dump_leg_distance);
   c.clear_max_s = p.get<double>("dump.clear_max_s", c.clear_max_s);
   c.dump_give_up_s = p.get<double>("dump.give_up_s", c.dump_give_up_s);
+  c.dump_lift_s = p.get<double>("dump.lift_s", c.dump_lift_s);
   c.dump_clearance = p.get<double>("dump.sonar_clearance_m", c.dump_clearance);
   c.dump_front_block = p.get<double>("dump.front_block_m", c.dump_front_block);
   c.seek_speed = p.get<double>("seek.speed_m_s", c.seek_speed);

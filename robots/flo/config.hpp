@@ -37,6 +37,7 @@ struct FloConfig {
   double dump_max_travel = 2.0;       // m: without open floor by then, turn and try another line
   double dump_leg_distance = 0.0;     // m: a dump begins this far from the last leg along the wall
   double dump_give_up_s = 0.0;        // s: without open floor by then, give up until the next Timer (0: never)
+  double dump_lift_s = 0.0;           // s: held still after lifting the brush, while it spins down and lets go
   double clear_max_s = 20.0;          // s: following on past legs before a dump at most
   double dump_clearance = 0.6;        // m: every sonar range must exceed this to dump
   double dump_front_block = 0.35;     // m: a front sonar below this turns instead of driving

@@ -4,7 +4,10 @@ figures the sim computes from its world: sim/world/flo_meter.hpp) and run.lcmlog
 FLO_CAN picks the bus (udpmc: inside scripts/netns-run; vcan: scripts/launch runs the set
 on a kernel CAN stack, in user-mode Linux where this kernel has none), FLO_DURATION the
 simulated seconds (the sweeping figure needs the issue's 10 minutes)."""
+import bisect
+import math
 import os
+import struct
 
 import flo_run
 
@@ -53,7 +56,7 @@ def test_flo_stack(tmp_path):
         assert swept >= 0.8, f"only {100 * swept:.1f}% of the wall-zone litter in piles"
 
     # Landmarks against truth: the issue asks 90% precision and 80% recall. The 10 minutes of
-    # seed 1 reach 0.93 and 0.73 (seeds 2 and 3: 0.94/0.73, 0.95/0.73); recall is short of
+    # seed 1 reach 0.95 and 0.76 (seeds 2 and 3: 0.95/0.72, 0.94/0.79); recall is short of
     # the issue's figure (outer corners at cabinet ends and the inner corners beside them),
     # named in the issue's note. The 2 minutes on vcan pass few landmarks, so there the
     # bounds only catch a regression.
@@ -63,8 +66,8 @@ def test_flo_stack(tmp_path):
     assert lm["recall"] >= (0.7 if long_run else 0.4)
 
     # Collisions (body or wheels against anything but the floor and cables), each named with
-    # what was touched: seed 1 has 15 in 10 minutes (8 of them the left wheel against the
-    # back legs of the desks along the north wall), against 0 asked.
+    # what was touched: seed 1 has 14 in 10 minutes (13 of them the left wheel against the
+    # back legs of the desks along the walls, once a lap), against 0 asked.
     events = [e for e in rep["collision_events"] if e["robot"] == "flo"]
     assert len(events) == flo["collisions"]
     assert all(e["with"] and e["part"] in ("chassis", "left wheel", "right wheel") for e in events)
@@ -76,7 +79,7 @@ def test_flo_stack(tmp_path):
     # Figure 8's Follow->Timer is positive: corr = (2Bt - Rf)/2N is positive when more than a
     # third of the Follow episodes end at the Timer. Follow now rounds inner corners itself
     # (an echo ahead is a hit only where no front whisker feels the wall), so 13 of seed 1's
-    # 25 end there (+0.03 learnt; it was -0.19 when 18 of 37 ended at a Stop). In the 2-minute
+    # 23 end there (+0.13 learnt; it was -0.19 when 18 of 37 ended at a Stop). In the 2-minute
     # run it has had few episodes: there it must be learnt (moved from the designer's 0.8).
     if long_run:
         assert w[("Follow", "Timer")] > 0
@@ -89,11 +92,22 @@ def test_flo_stack(tmp_path):
 
     # Announcements for Joh: dump_start when a dump begins, then "pile" (12 bytes).
     cl = flo_run.types()
-    kinds = []
+    kinds, reports = [], {}
     for _, m in flo_run.events(out, {"RADIO_TX_FLO": cl.radio_t}):
         assert (m.src, m.dst) == ("flo", "joh")
         if m.kind == "pile":
             assert m.size == 12 and len(m.payload) == 12
+            reports[m.seq] = (m.utime * 1e-6, struct.unpack("<fff", bytes(m.payload)))  # retries share a seq
         kinds.append(m.kind)
     assert kinds.count("dump_start") >= 1 and kinds.count("pile") >= 1
     assert kinds[0] == "dump_start"
+    # Where Flo says each pile is (relative to itself when it sends the report), against the
+    # truth: within 5 cm of a true pile (2 cm measured). Flo holds still while the brush spins
+    # down and lets go (dump.lift_s); turning back meanwhile had put the piles 0.19 m off.
+    track = flo_run.flo_truth(out)
+    times = [p[0] for p in track]
+    for t, (rx, ry, _age) in reports.values():
+        _, fx, fy, th = track[min(bisect.bisect_left(times, t), len(track) - 1)]
+        wx, wy = fx + math.cos(th) * rx - math.sin(th) * ry, fy + math.sin(th) * rx + math.cos(th) * ry
+        err = min(math.hypot(wx - p["x"], wy - p["y"]) for p in piles)
+        assert err < 0.05, (t, rx, ry, err)
