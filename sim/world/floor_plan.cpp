@@ -164,17 +164,21 @@ bool FloorPlan::reachable(double x, double y) const {
 
 double FloorPlan::floorArea() const { return cv::countNonZero(reachable_) * res_ * res_; }
 
+std::string obstacleLabel(ObstacleKind k, const std::string& where) {
+  return where.empty() ? std::string(obstacleName(k)) : std::string(obstacleName(k)) + " at " + where;
+}
+
 std::string FloorPlan::obstacleAt(double x, double y, double margin) const {
   for (const auto& b : boxes_) {
     if (!blocksFloor(b.kind)) continue;
     const double c = std::cos(b.heading), s = std::sin(b.heading);
     const double lx = c * (x - b.center.x) + s * (y - b.center.y), ly = -s * (x - b.center.x) + c * (y - b.center.y);
     if (std::abs(lx) <= b.size.x / 2 + margin && std::abs(ly) <= b.size.y / 2 + margin)
-      return b.where.empty() ? std::string(obstacleName(b.kind)) : std::string(obstacleName(b.kind)) + " at " + b.where;
+      return obstacleLabel(b.kind, b.where);
   }
   for (const auto& cy : cylinders_)
     if (std::hypot(x - cy.center.x, y - cy.center.y) <= cy.radius + margin)
-      return cy.where.empty() ? std::string(obstacleName(cy.kind)) : std::string(obstacleName(cy.kind)) + " at " + cy.where;
+      return obstacleLabel(cy.kind, cy.where);
   return {};
 }
 

@@ -30,6 +30,8 @@ struct StaticCylinder {
 };
 
 const char* obstacleName(ObstacleKind k);
+// "desk leg at lab.yaml:39: key 'desks[0].center'" (the name alone without a scenario line).
+std::string obstacleLabel(ObstacleKind k, const std::string& where);
 
 class FloorPlan {
  public:

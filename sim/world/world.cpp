@@ -229,7 +229,8 @@ void World::Impl::nearCallback(dGeomID a, dGeomID b) {
   const double now = static_cast<double>(steps) * dt;
   // Body contacts (chassis or wheels, against anything but the floor and cables lying on
   // it) are collisions; the bumper's are the bump sensor's.
-  auto record = [&](RobotRt& r, const GeomTag& self, dGeomID other, const GeomTag& other_tag) {
+  auto record = [&](const GeomTag& self, dGeomID other, const GeomTag& other_tag) {
+    RobotRt& r = robots[static_cast<size_t>(self.robot)];
     const GeomTag::Kind kind = self.kind, other_kind = other_tag.kind;
     if (kind == GeomTag::Bumper) {
       r.bump = true;
@@ -243,14 +244,14 @@ void World::Impl::nearCallback(dGeomID a, dGeomID b) {
       if (it == r.last_contact.end() || now - it->second > 0.1) {
         ++r.collisions;
         const char* part = kind == GeomTag::Chassis ? "chassis" : self.side == 0 ? "left wheel" : "right wheel";
-        const int i = static_cast<int>(&r - robots.data());
-        collision_events.push_back({now, r.spec.name, part, describe(other_tag), c[0].geom.pos[0], c[0].geom.pos[1], pose(i)});
+        collision_events.push_back(
+            {now, r.spec.name, part, describe(other_tag), c[0].geom.pos[0], c[0].geom.pos[1], pose(self.robot)});
       }
       r.last_contact[other] = now;
     }
   };
-  record(R, *ta, b, *tb);
-  if (tb->robot >= 0) record(robots[static_cast<size_t>(tb->robot)], *tb, a, *ta);
+  record(*ta, b, *tb);
+  if (tb->robot >= 0) record(*tb, a, *ta);
 }
 
 Pose2 World::Impl::pose(int i) const {
@@ -470,12 +471,9 @@ std::string World::Impl::describe(const GeomTag& t) const {
     case GeomTag::Static: {
       const auto& boxes = plan->boxes();
       const auto i = static_cast<size_t>(t.obstacle);
-      if (i < boxes.size()) {
-        const auto& b = boxes[i];
-        return std::string(obstacleName(b.kind)) + (b.where.empty() ? "" : " at " + b.where);
-      }
+      if (i < boxes.size()) return obstacleLabel(boxes[i].kind, boxes[i].where);
       const auto& cy = plan->cylinders().at(i - boxes.size());
-      return std::string(obstacleName(cy.kind)) + (cy.where.empty() ? "" : " at " + cy.where);
+      return obstacleLabel(cy.kind, cy.where);
     }
     case GeomTag::Door:
       return "door " + scenario.doors.at(static_cast<size_t>(t.actor)).name;
