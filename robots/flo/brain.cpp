@@ -89,7 +89,7 @@ Command Brain::step(const Sensors& s) {
   in.fr_touch = s.whiskers_valid && s.front_right.deflection > bb_.cfg.whisker_touch;
   in.fl_m = s.front_left.distance_m, in.fr_m = s.front_right.distance_m;
   // Wedged, and for a window after (the monitor notices it anew each window while it lasts).
-  in.slipping = s.t - last_wedged_t_ < 2 * StuckMonitorConfig{}.window_s;
+  in.slipping = s.t - last_wedged_t_ < 2 * stuck_.window_s();
   landmarks_ = detector_.update(in);
 
   bb_.cmd = Command{};

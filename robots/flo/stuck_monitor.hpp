@@ -25,6 +25,7 @@ class StuckMonitor {
   bool update(double t, double x, double y, double theta, const std::vector<double>& angles,
               const std::vector<double>& sonar, double sonar_max);
   void reset() { hist_.clear(); }
+  double window_s() const { return cfg_.window_s; }
 
  private:
   struct Sample {

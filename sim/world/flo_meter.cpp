@@ -150,6 +150,10 @@ FloMeter::FloMeter(const World& world, int robot, FloMeterConfig cfg) : cfg_(cfg
   }
 }
 
+bool FloMeter::onFlosSide(const True& l, bool flo_behind_door) {
+  return l.kind == "door" || l.behind_door == flo_behind_door;  // a door is on both sides
+}
+
 void FloMeter::sample(const World& world) {
   const auto& sc = world.scenario();
   const auto truth = world.truth();
@@ -194,7 +198,7 @@ void FloMeter::sample(const World& world) {
   if (contacts.empty()) return;
   const bool behind_door = !world.floorPlan().reachable(p.x, p.y);
   for (auto& l : true_) {
-    if (l.kind != "door" && l.behind_door != behind_door) continue;  // a door is on both sides
+    if (!onFlosSide(l, behind_door)) continue;
     for (const auto& q : contacts) {
       if (l.kind == "pole") {
         if (std::hypot(q.x - l.x, q.y - l.y) <= l.radius + cfg_.pole_pass) l.passed = true;
@@ -228,7 +232,7 @@ bool FloMeter::report(const World& world, const std::string& kind, double rel_x,
   double best_d = std::numeric_limits<double>::infinity();
   const bool behind_door = !world.floorPlan().reachable(p.x, p.y);
   for (auto& l : true_) {
-    if (l.kind != kind || (l.kind != "door" && l.behind_door != behind_door)) continue;
+    if (l.kind != kind || !onFlosSide(l, behind_door)) continue;
     const double d = kind == "wall" ? segDist({x, y}, {l.x, l.y}, {l.x2, l.y2}) : std::hypot(x - l.x, y - l.y);
     if (d < best_d) best_d = d, best = &l;
   }

@@ -66,6 +66,8 @@ class FloMeter {
   FloMeterConfig cfg_;
   int robot_;
   std::vector<True> true_;
+  // Whether Flo, on its side of the door (behind it or in the lab), can touch or report l.
+  static bool onFlosSide(const True& l, bool flo_behind_door);
   double straight_since_ = -1;
   int samples_ = 0;
   double sq_ = 0;
