@@ -16,9 +16,9 @@ whiskers:                         # as the sim's Flo (sim/world/scenario.cpp def
   touch_deflection: 0.02          # above this a whisker touches
   front_hit_deflection: 0.5       # a front whisker bent this far is FrontHit (less: Follow turns)
   wall_hold_s: 0.3                # ObstacleOnLeft held after the last contact
-wheels:                           # the left wheel stands out of the body (the sim's: spheres of 5 cm at 0.17 m)
+wheels:                           # the left wheel's reach beyond the body (the sim's tyres: 3 cm wide at 0.17 m)
   guard: false                    # Follow keeps the left wheel clear of what the left front whisker feels (wheel_guard.hpp)
-  reach_m: 0.22                   # its outer edge from the centre
+  reach_m: 0.185                  # its outer edge from the centre
   clearance_m: 0.02               # Follow turns out so that what the left front whisker feels clears it by this
 wall:                             # wall following (paper 2.1)
   set_distance_m: 0.29            # centre to wall: the brush (y to +0.30 m) reaches the wall
@@ -37,7 +37,7 @@ dump:
   turn_rate_rad_s: 1.0
   min_travel_m: 0.55
   max_travel_m: 2.0               # without open floor by then: turn and try another line
-  leg_distance_m: 2.0             # begun nearer than this to the last leg felt between Flo and the wall (a desk over it: longer than its leg spacing): follow on first (0: off; it was, and seeds 2 and 3 drove under desks into chairs)
+  leg_distance_m: 2.0             # begun nearer than this to the last pole recognised along a wall (a desk over it: longer than its leg spacing): follow on first (0: off; it was, and seeds 2 and 3 drove under desks into chairs)
   clear_max_s: 20.0               # following on past legs at most this long
   give_up_s: 40.0                 # still none this long after the dump began (a corridor): keep the load, sweep on (0: never)
   lift_s: 1.2                     # held still once the brush is lifted: it spins down from 20 rad/s (the drive's ramp) and lets go of its load below 1 rad/s, 0.96 s later; turning back meanwhile left the pile 0.18 m from where Flo reports it

@@ -144,8 +144,8 @@ class FollowCm final : public abba::CompetenceModule {
 // towards the wall. It never dumps near a wall: blocked, or driven max_travel without open
 // floor, it turns on the spot and tries along the new line.
 // Announces "dump_start" when it begins and "pile" when it is done. An interrupted dump
-// (a FrontHit on the way out) resumes where it was. Begun within leg_distance of a leg felt
-// between Flo and the wall (a desk's), it first follows on until the legs are that far
+// (a FrontHit on the way out) resumes where it was. Begun within leg_distance of the last pole
+// recognised along a wall (a desk's leg), it first follows on until the legs are that far
 // behind. Still looking for open floor give_up_s
 // after it began, it gives up (the brush keeps its load) and restarts the Timer.
 class DumpCm final : public abba::CompetenceModule {
@@ -251,8 +251,8 @@ class DumpCm final : public abba::CompetenceModule {
 
  private:
   bool near_legs() const {
-    const auto& g = bb_.guard;
-    return g.felt() && std::hypot(bb_.s.x - g.last_x(), bb_.s.y - g.last_y()) < bb_.cfg.dump_leg_distance;
+    const auto& l = bb_.wall_leg;
+    return l && std::hypot(bb_.s.x - l->first, bb_.s.y - l->second) < bb_.cfg.dump_leg_distance;
   }
   enum class Phase { Idle, Clear, TurnAway, DriveOut, Dump, Lift, TurnBack };
   Blackboard& bb_;

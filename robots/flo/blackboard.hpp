@@ -2,6 +2,8 @@
 // The state Flo's FDs and CMs share within one control tick: the sensors, the wall
 // estimate and the command being built. The Brain owns it; node types hold a reference.
 #include <cstdint>
+#include <optional>
+#include <utility>
 
 #include "robots/flo/config.hpp"
 #include "robots/flo/pid.hpp"
@@ -20,6 +22,9 @@ struct Blackboard {
   WallFilter filter;
   Pid pid;
   WheelGuard guard;               // the left wheel against what the left front whisker felt
+  // The last pole recognised along a wall (odometry frame): legs along a wall are a desk's,
+  // whose front legs and chair a dump must not drive into (DumpLitter).
+  std::optional<std::pair<double, double>> wall_leg;
   double last_wall_t = -1e9;      // last time a left whisker touched
   double last_estimate_t = -1e9;  // last time the filter held a wall
   double last_front_hit_t = -1e9; // last time FrontHit held

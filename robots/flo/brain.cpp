@@ -91,6 +91,8 @@ Command Brain::step(const Sensors& s) {
   // Wedged, and for a window after (the monitor notices it anew each window while it lasts).
   in.slipping = s.t - last_wedged_t_ < 2 * stuck_.window_s();
   landmarks_ = detector_.update(in);
+  for (const auto& l : landmarks_)
+    if (l.kind == "pole" && in.filter_valid) bb_.wall_leg = std::pair{l.x, l.y};
 
   bb_.cmd = Command{};
   if (!s.motors_ready || s.t < bb_.cfg.start_s) {

@@ -9,9 +9,7 @@ void WheelGuard::update(double x, double y, double theta, bool wall, bool front_
   const double clear = cfg_.wheel_reach + cfg_.clearance;
   if (wall && front_touch && cfg_.mount_y + front_m < clear) {
     const double bx = cfg_.mount_x, by = cfg_.mount_y + front_m;
-    // The last such leg is kept either way: a dump must not turn out beside it (DumpLitter).
-    felt_ = true, last_x_ = x + c * bx - s * by, last_y_ = y + s * bx + c * by;
-    if (cfg_.enabled) pts_.push_back({last_x_, last_y_});
+    if (cfg_.enabled) pts_.push_back({x + c * bx - s * by, y + s * bx + c * by});
     if (pts_.size() > 64) pts_.erase(pts_.begin());  // a long near surface: its latest part matters
   }
   advice_ = Advice::None;

@@ -1,8 +1,9 @@
 #pragma once
-// Flo's left wheel stands out beyond its body (the sim's wheels reach 0.22 m from the
-// centre, the body 0.18 m): following a wall at the set distance the wheel passes 7 cm
-// from it, so a desk leg 5 cm from the wall, which the left whiskers feel but the front
-// whiskers miss, hits the wheel. The left front whisker (ahead of the axle) feels such a
+// A wheel that stands out beyond the body (wheels.reach_m more than the body's 0.18 m)
+// passes nearer a wall than the body: a desk leg 5 cm from the wall, which the left
+// whiskers feel but the front whiskers miss, may hit it. (The sim's tyres reach 0.185 m,
+// so it is off; the sim's wheels were spheres reaching 0.22 m until 2026-12, and hit the
+// desks' back legs.) The left front whisker (ahead of the axle) feels such a
 // thing first: each contact nearer than the wheel's reach plus a clearance is remembered
 // in the odometry frame until the axle has passed it, and while one is ahead Follow turns
 // out until it clears the wheel, then holds its heading past it.
@@ -11,7 +12,7 @@
 namespace flo {
 
 struct WheelGuardConfig {
-  bool enabled = false;                   // off: no advice (Follow is as without it); only the last leg is kept
+  bool enabled = false;                   // off: no advice (Follow is as without it)
   double mount_x = 0.12, mount_y = 0.18;  // the left front whisker (robot frame, pointing left)
   double wheel_reach = 0.22;              // m: the left wheel's outer edge from the centre
   double clearance = 0.02;                // m kept between the wheel's edge and what the whisker felt
@@ -31,12 +32,6 @@ class WheelGuard {
   // Hold: all that is ahead clears it (keep the heading until it is passed); None: nothing.
   Advice advice() const { return advice_; }
   void clear() { pts_.clear(), advice_ = Advice::None; }
-  // Whether a leg between Flo and the wall was ever felt, and the last one (odometry frame),
-  // enabled or not: legs along a wall are a desk's, whose legs and chairs a dump must not
-  // drive into.
-  bool felt() const { return felt_; }
-  double last_x() const { return last_x_; }
-  double last_y() const { return last_y_; }
   std::size_t remembered() const { return pts_.size(); }
 
  private:
@@ -46,8 +41,6 @@ class WheelGuard {
   WheelGuardConfig cfg_;
   std::vector<P> pts_;
   Advice advice_ = Advice::None;
-  bool felt_ = false;
-  double last_x_ = 0, last_y_ = 0;
 };
 
 }  // namespace flo

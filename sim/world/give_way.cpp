@@ -42,9 +42,9 @@ bool crosses(const Footprint& f, Vec2 a, Vec2 b) {
 }  // namespace
 
 Footprint footprintOf(const RobotSpec& spec, const Pose2& pose) {
-  // The wheels (spheres on the axle) stand out beyond the chassis' sides.
+  // The tyres' outer faces may stand out beyond the chassis' sides.
   return {pose, spec.length / 2 + (spec.has_bumper ? 0.03 : 0.0),
-          std::max(spec.width / 2, spec.track / 2 + spec.wheel_radius)};
+          std::max(spec.width / 2, spec.track / 2 + spec.wheel_width / 2)};
 }
 
 double distanceTo(const Footprint& f, Vec2 p) { return boxDistance(f, toLocal(f, p)); }

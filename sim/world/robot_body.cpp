@@ -1,7 +1,7 @@
 // Builds one Yamabico-sized differential-drive robot in ODE: a box chassis on two
-// motor-driven wheels (hinges with velocity motors) and two frictionless casters, plus
-// Joh's bumper. Wheel radii differ by the configured mismatch so that odometry computed
-// with the nominal radius drifts, as on the real robots.
+// motor-driven wheels (hinges with velocity motors, each with its tyre's outline) and two
+// frictionless casters, plus Joh's bumper. Wheel radii differ by the configured mismatch
+// so that odometry computed with the nominal radius drifts, as on the real robots.
 #include <cmath>
 
 #include "sim/world/world_impl.hpp"
@@ -72,6 +72,16 @@ void World::Impl::buildRobot(const RobotSpec& spec, int index) {
     dGeomSetBody(r.wheel_geom[side], r.wheel[side]);
     dGeomSetData(r.wheel_geom[side], tag({GeomTag::Wheel, index, side}));
     robotBits(r.wheel_geom[side]);
+    if (scenario.physics.wheels_touch_obstacles) {
+      // A sphere stands out r beyond the axle at each side, wider than any wheel: what stands
+      // on the floor meets the tyre's outline instead, a box on the chassis (exact in plan
+      // view for upright legs and walls), while the sphere rolls on the floor and cables.
+      r.tyre_geom[side] = dCreateBox(space, 2 * radius, spec.wheel_width, 2 * radius);
+      dGeomSetBody(r.tyre_geom[side], r.chassis);
+      dGeomSetOffsetPosition(r.tyre_geom[side], 0, y, radius - zc);
+      dGeomSetData(r.tyre_geom[side], tag({GeomTag::Tyre, index, side}));
+      robotBits(r.tyre_geom[side]);
+    }
     r.hinge[side] = dJointCreateHinge(world, nullptr);
     // body1 = wheel, body2 = chassis: the angle rate is the wheel's spin relative to the
     // body, positive about +y (left) which rolls the robot forward.

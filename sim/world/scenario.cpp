@@ -114,7 +114,7 @@ void parseCamera(const YamlValue& v, CameraModel& c) {
 
 RobotSpec robot(const YamlValue& v) {
   v.allowOnly({"name", "kind", "pose", "mass", "length", "width", "body_height", "ground_clearance", "wheel_radius",
-               "track", "wheel_radius_mismatch", "motor_max_torque", "whiskers", "sonar", "bumper", "brush", "vacuum",
+               "wheel_width", "track", "wheel_radius_mismatch", "motor_max_torque", "whiskers", "sonar", "bumper", "brush", "vacuum",
                "camera", "marker"});
   const std::string kind = v.at("kind").text();
   RobotKind k = RobotKind::Flo;
@@ -138,6 +138,8 @@ RobotSpec robot(const YamlValue& v) {
   r.ground_clearance = v.number("ground_clearance", r.ground_clearance, 0.0, 0.2);
   r.wheel_radius = v.number("wheel_radius", r.wheel_radius, 0.01, 0.3);
   r.track = v.number("track", r.track, 0.05, 1.5);
+  r.wheel_width = v.number("wheel_width", r.wheel_width, 0.005, 0.2);
+  if (r.wheel_width >= r.track) v.at("wheel_width").fail("must be below the track (the wheels would overlap)");
   r.wheel_radius_mismatch = v.number("wheel_radius_mismatch", r.wheel_radius_mismatch, -0.2, 0.2);
   r.motor_max_torque = v.number("motor_max_torque", r.motor_max_torque, 0.01, 100);
   if (r.ground_clearance >= 2 * r.wheel_radius) v.at("ground_clearance").fail("must be below the wheel diameter");

@@ -131,6 +131,7 @@ struct RobotSpec {
   Pose2 pose;
   double mass = 12.0, length = 0.40, width = 0.36, body_height = 0.30, ground_clearance = 0.03;
   double wheel_radius = 0.05, track = 0.34, wheel_radius_mismatch = 0.0, motor_max_torque = 3.0;
+  double wheel_width = 0.03;  // the tyre: a wheel seen from above is 2r long and this wide
   std::vector<WhiskerSpec> whiskers;
   SonarSpec sonar;
   bool has_bumper = false;
@@ -158,10 +159,9 @@ struct PhysicsSpec {
   // People and doors stop for a robot in their way (give_way.hpp); false: they walk and
   // swing on regardless, as before 2026-12 (for comparing runs).
   bool give_way = true;
-  // The wheels are spheres (their contact with the floor); true: they also touch what
-  // stands on it, 4 cm out of the chassis at each side (as before 2026-12). false: only the
-  // floor and cables, and the chassis is the robot's outline against legs, walls, people
-  // and the other robot, as a real wheel is a disc 2 cm wide within the chassis' width.
+  // The wheels roll on spheres; what stands on the floor (legs, walls, people, the other
+  // robot) meets each wheel's tyre outline (RobotSpec::wheel_width). false: it meets only
+  // the chassis, the tyres passing through.
   bool wheels_touch_obstacles = true;
 };
 

@@ -183,11 +183,11 @@ void World::Impl::nearCallback(dGeomID a, dGeomID b) {
     std::swap(a, b);
     std::swap(ta, tb);
   }
-  // Wheels against what stands on the floor: scenario.hpp, wheels_touch_obstacles.
+  // The wheel's sphere rolls on the floor and cables; its tyre's outline (robot_body.cpp)
+  // meets everything else.
   auto floor_like = [](const GeomTag* t) { return t->kind == GeomTag::Floor || t->kind == GeomTag::Cable; };
-  if (!scenario.physics.wheels_touch_obstacles &&
-      ((ta->kind == GeomTag::Wheel && !floor_like(tb)) || (tb->kind == GeomTag::Wheel && !floor_like(ta))))
-    return;
+  if ((ta->kind == GeomTag::Wheel && !floor_like(tb)) || (tb->kind == GeomTag::Wheel && !floor_like(ta))) return;
+  if ((ta->kind == GeomTag::Tyre && floor_like(tb)) || (tb->kind == GeomTag::Tyre && floor_like(ta))) return;
   // A person stepping around a robot (give_way.hpp) passes it without contact.
   if (tb->kind == GeomTag::Person && people[static_cast<size_t>(tb->actor)].around) return;
   dContact c[4];
@@ -239,7 +239,7 @@ void World::Impl::nearCallback(dGeomID a, dGeomID b) {
         r.bump_y += c[i].geom.pos[1];
         ++r.bump_n;
       }
-    } else if ((kind == GeomTag::Chassis || kind == GeomTag::Wheel) && other_kind != GeomTag::Cable) {
+    } else if ((kind == GeomTag::Chassis || kind == GeomTag::Tyre) && other_kind != GeomTag::Cable) {
       auto it = r.last_contact.find(other);
       if (it == r.last_contact.end() || now - it->second > 0.1) {
         ++r.collisions;
@@ -481,6 +481,7 @@ std::string World::Impl::describe(const GeomTag& t) const {
       return "person " + scenario.people.at(static_cast<size_t>(t.actor)).name;
     case GeomTag::Chassis:
     case GeomTag::Wheel:
+    case GeomTag::Tyre:
     case GeomTag::Caster:
     case GeomTag::Bumper:
       return "robot " + robots.at(static_cast<size_t>(t.robot)).spec.name;

@@ -27,7 +27,9 @@ enum : unsigned long {
 };
 
 struct GeomTag {
-  enum Kind { Floor, Static, Cable, Door, Person, Chassis, Wheel, Caster, Bumper } kind;
+  // Wheel: the sphere that rolls on the floor and cables; Tyre: the wheel's outline seen from
+  // above (2r long, the tyre's width), on the chassis, which is what touches what stands there.
+  enum Kind { Floor, Static, Cable, Door, Person, Chassis, Wheel, Tyre, Caster, Bumper } kind;
   int robot = -1;  // owner for robot parts
   int side = -1;   // wheel side
   int actor = -1;  // a person's or a door's index
@@ -42,6 +44,7 @@ struct RobotRt {
   dJointID hinge[2] = {nullptr, nullptr};
   dGeomID chassis_geom = nullptr, bumper_geom = nullptr;
   dGeomID wheel_geom[2] = {nullptr, nullptr};
+  dGeomID tyre_geom[2] = {nullptr, nullptr};  // null with physics.wheels_touch_obstacles false
   dGeomID caster_geom[2] = {nullptr, nullptr};
   double wheel_radius[2] = {0, 0};  // actual (with the mismatch)
   double cmd[2] = {0, 0};

@@ -59,9 +59,11 @@ TEST(Actors, APersonWaitsForARobotInItsWay) {
   w.advance(6.0);
   const auto t = w.truth();
   ASSERT_EQ(t.people.size(), 1u);
-  // Its radius, the robot's half width over the wheels and the margin short of its axis.
-  EXPECT_NEAR(t.people[0].pose.x, 3.0 - 0.22 - 0.22 - kGiveWayMargin, 0.002);
-  EXPECT_NEAR(t.people[0].gave_way_s, 6.0 - (2.54 - 1.0) / 0.5, 0.01);
+  // Its radius, the robot's half width over the tyres (0.17 + 0.03 / 2) and the margin short
+  // of its axis.
+  const double stop_x = 3.0 - 0.22 - 0.185 - kGiveWayMargin;
+  EXPECT_NEAR(t.people[0].pose.x, stop_x, 0.002);
+  EXPECT_NEAR(t.people[0].gave_way_s, 6.0 - (stop_x - 1.0) / 0.5, 0.01);
   EXPECT_LT(std::hypot(t.robots[0].pose.x - 3, t.robots[0].pose.y - 3.2), 0.005);
   EXPECT_EQ(w.metrics().robots[0].collisions, 0);
 }

@@ -70,8 +70,8 @@ TEST(Contacts, APersonStopsForARobotPinnedAgainstAWallInsteadOfCrushingIt) {
   EXPECT_TRUE(w.upsets().empty()) << w.upsets().front().what << " at " << w.upsets().front().t;
   EXPECT_NEAR(t.robots[0].pose.x, 3.0, 0.01);  // not pushed
   EXPECT_NEAR(t.robots[0].pose.y, 0.33, 0.01);
-  // The person waits a margin clear of the robot's outline (wheels 0.22 m from its axis).
-  EXPECT_NEAR(t.people[0].pose.y, 0.33 + 0.22 + 0.22 + kGiveWayMargin, 0.005);
+  // The person waits a margin clear of the robot's outline (the tyres 0.185 m from its axis).
+  EXPECT_NEAR(t.people[0].pose.y, 0.33 + 0.185 + 0.22 + kGiveWayMargin, 0.005);
   EXPECT_GT(t.people[0].gave_way_s, 2.0);
   // Out of patience it steps around the robot, which it passes without touching.
   double lowest = 3;

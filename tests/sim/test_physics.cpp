@@ -114,22 +114,32 @@ TEST(Physics, RobotDrivenIntoWallStopsAtIt) {
   EXPECT_NEAR(m.robots[0].distance_m, 2.75, 0.05);
 }
 
-// A leg 1 cm clear of the chassis' side (half width 0.18 m) but within the reach of the
-// left wheel's sphere (0.17 + 0.05 m): with wheels_touch_obstacles the sphere strikes it;
-// without, the chassis is the outline and the robot drives past untouched.
-TEST(Physics, WheelsTouchObstaclesOnlyWhenTheScenarioSaysSo) {
-  for (const bool touch : {true, false}) {
-    World w(test::room(6, std::string("physics: {wheels_touch_obstacles: ") + (touch ? "true" : "false") +
-                              "}\npoles:\n  - {center: [4.0, 3.21], radius: 0.02}\n"
-                              "robots:\n  - {name: flo, kind: flo, pose: [3, 3, 0]}\n"));
+// What stands on the floor meets the tyre's outline, not the sphere that rolls (which
+// reaches 0.17 + 0.05 m): a leg whose face is 0.20 m to the left of the axis is passed
+// untouched by tyres 3 cm wide (their faces at 0.185 m), struck by the left wheel of tyres
+// 8 cm wide (0.21 m), and passed again by those when wheels_touch_obstacles is false.
+TEST(Physics, WhatStandsOnTheFloorMeetsTheTyresOutline) {
+  struct Case {
+    double wheel_width;
+    bool touch;
+    bool struck;
+  };
+  for (const Case k : {Case{0.03, true, false}, Case{0.08, true, true}, Case{0.08, false, false}}) {
+    SCOPED_TRACE(testing::Message() << "wheel_width " << k.wheel_width << " touch " << k.touch);
+    World w(test::room(6, std::string("physics: {wheels_touch_obstacles: ") + (k.touch ? "true" : "false") +
+                              "}\npoles:\n  - {center: [4.0, 3.22], radius: 0.02}\n"
+                              "robots:\n  - {name: flo, kind: flo, pose: [3, 3, 0], wheel_width: " +
+                              std::to_string(k.wheel_width) + "}\n"));
     w.setWheelCommand(0, 6.0, 6.0);
     w.advance(6.0);
     const auto t = w.truth().robots[0];
-    const int collisions = w.metrics().robots[0].collisions;
-    if (touch) {
-      EXPECT_GE(collisions, 1);
+    const auto& hits = w.collisions();
+    if (k.struck) {
+      ASSERT_GE(hits.size(), 1u);
+      EXPECT_EQ(hits.front().part, "left wheel");
+      EXPECT_NE(hits.front().other.find("pole"), std::string::npos) << hits.front().other;
     } else {
-      EXPECT_EQ(collisions, 0);
+      EXPECT_TRUE(hits.empty()) << hits.front().part << " against " << hits.front().other;
       EXPECT_GT(t.pose.x, 4.5);
       EXPECT_NEAR(t.pose.y, 3.0, 0.01);
     }

@@ -105,6 +105,9 @@ TEST(ScenarioErrors, BadValueNamesKey) {
               HasSubstr("key 'robots[0].kind': expected 'flo' or 'joh'"));
   EXPECT_THAT(errorOf([] { test::room(5, "robots:\n  - {name: flo, kind: flo, pose: [1, 1, 0], mass: -3}\n"); }),
               HasSubstr("key 'robots[0].mass': value -3 is outside"));
+  EXPECT_THAT(
+      errorOf([] { test::room(5, "robots:\n  - {name: flo, kind: flo, pose: [1, 1, 0], track: 0.15, wheel_width: 0.18}\n"); }),
+      HasSubstr("room.yaml:10: key 'robots[0].wheel_width': must be below the track"));
   EXPECT_THAT(errorOf([] { test::room(5, "lighting: {keys: [[0, 1], [0, 2]]}\nrobots: []\n"); }),
               HasSubstr("key 'lighting.keys[1]': lighting key times must increase"));
   EXPECT_THAT(errorOf([] {

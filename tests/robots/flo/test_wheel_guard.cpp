@@ -69,16 +69,11 @@ TEST(WheelGuard, WithoutAWallANearContactIsWhatFloIsRounding) {
   EXPECT_EQ(g.remembered(), 0u);
 }
 
-TEST(WheelGuard, SwitchedOffItGivesNoAdviceButKeepsTheLastLegForTheDump) {
+TEST(WheelGuard, SwitchedOffItGivesNoAdvice) {
   flo::WheelGuard g;  // wheels.guard: false
-  g.update(0, 0, 0, true, true, 0.25);  // the wall, 0.43 m out: no leg
-  EXPECT_FALSE(g.felt());
   g.update(0, 0, 0, true, true, 0.03);  // something 0.21 m out, between Flo and the wall
   EXPECT_EQ(g.advice(), Advice::None);
   EXPECT_EQ(g.remembered(), 0u);
-  ASSERT_TRUE(g.felt());
-  EXPECT_DOUBLE_EQ(g.last_x(), 0.12);  // where the left front whisker touched it
-  EXPECT_DOUBLE_EQ(g.last_y(), 0.21);
 }
 
 }  // namespace
