@@ -25,7 +25,8 @@ wall:                             # wall following (paper 2.1)
   speed_m_s: 0.2
   max_turn_rad_s: 1.5
   pid: {kp: 12.0, ki: 1.0, kd: 12.0, i_limit: 0.05}   # on distance error (m), rate from the filter
-  filter: {q_d: 1.0e-4, q_psi: 4.0e-3, q_odo: 0.05, r_whisker: 4.0e-6, gate: 9.0}
+  filter: {q_d: 1.0e-4, q_psi: 4.0e-3, q_odo: 0.05, r_whisker: 4.0e-6, gate: 9.0,
+           restart_after: 25}      # ticks with both whiskers gated out before a new wall (two legs at once are none)
 brush:
   sweep_rad_s: 20.0               # > 1 rad/s lowers the brush (drive_node)
   x_m: -0.25                      # brush centre in the robot frame: where a pile is left

@@ -21,6 +21,7 @@ FloConfig FloConfig::load(pal::Params& p) {
   c.filter.q_odo = p.get<double>("wall.filter.q_odo", c.filter.q_odo);
   c.filter.r_whisker = p.get<double>("wall.filter.r_whisker", c.filter.r_whisker);
   c.filter.gate = p.get<double>("wall.filter.gate", c.filter.gate);
+  c.filter.restart_after = p.get<int>("wall.filter.restart_after", c.filter.restart_after);
   c.filter.front_x = p.get<double>("whiskers.front_x", c.filter.front_x);
   c.filter.rear_x = p.get<double>("whiskers.rear_x", c.filter.rear_x);
   c.filter.mount_y = p.get<double>("whiskers.mount_y", c.filter.mount_y);

@@ -55,11 +55,14 @@ void WallFilter::update(bool front_touch, double front_m, bool rear_touch, doubl
     P_(0, 0) = cfg_.init_sd_d * cfg_.init_sd_d;
     P_(1, 1) = cfg_.init_sd_psi * cfg_.init_sd_psi;
     valid_ = true;
+    rejected_ = 0;
   }
   bool ok_f = !front_touch || update_whisker(cfg_.front_x, front_m);
   bool ok_r = !rear_touch || update_whisker(cfg_.rear_x, rear_m);
-  // Both rejected: the wall changed (a corner, a door frame): start again from the whiskers.
-  if (front_touch && rear_touch && !ok_f && !ok_r) {
+  // Both rejected for a while: the wall changed (a corner, a door frame): start again from
+  // the whiskers.
+  rejected_ = front_touch && rear_touch && !ok_f && !ok_r ? rejected_ + 1 : 0;
+  if (rejected_ >= cfg_.restart_after) {
     valid_ = false;
     update(front_touch, front_m, rear_touch, rear_m);
   }

@@ -18,6 +18,10 @@ struct WallFilterConfig {
   double r_whisker = 4e-6;                // whisker distance noise variance (m^2)
   double init_sd_d = 0.1, init_sd_psi = 0.3;
   double gate = 9.0;                      // innovation gate (chi^2, 1 dof); larger = a new wall
+  // Updates in a row with both whiskers gated out before they are taken for a new wall (1:
+  // at once). Two legs between Flo and the wall, each under one whisker at the same moment
+  // (desks side by side, their legs 0.2 m apart against the whiskers' 0.24 m), are not one.
+  int restart_after = 25;
 };
 
 class WallFilter {
@@ -34,7 +38,7 @@ class WallFilter {
   // Both left whiskers; initialises the filter when it holds no wall yet.
   void update(bool front_touch, double front_m, bool rear_touch, double rear_m);
   // Forgets the wall (no whisker touches any more).
-  void reset() { valid_ = false; }
+  void reset() { valid_ = false, rejected_ = 0; }
 
   // The state from two simultaneous whisker distances, exactly (the measurement inverted).
   static Vec from_whiskers(double front_m, double rear_m, const WallFilterConfig& cfg);
@@ -49,6 +53,7 @@ class WallFilter {
     x_ = x;
     P_ = P;
     valid_ = true;
+    rejected_ = 0;
   }
   const WallFilterConfig& config() const { return cfg_; }
 
@@ -57,6 +62,7 @@ class WallFilter {
   Vec x_ = Vec::Zero();
   Mat P_ = Mat::Identity();
   bool valid_ = false;
+  int rejected_ = 0;  // updates in a row with both whiskers gated out
 };
 
 }  // namespace flo

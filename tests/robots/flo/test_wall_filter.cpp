@@ -81,9 +81,22 @@ TEST(WallFilter, AJumpInBothWhiskersStartsAgainFromThem) {
   ASSERT_TRUE(f.valid());
   EXPECT_NEAR(f.distance(), 0.29, 1e-9);
   for (int i = 0; i < 50; ++i) f.update(true, 0.11, true, 0.11);  // confident now
+  for (int i = 1; i < f.config().restart_after; ++i) {
+    f.update(true, 0.03, true, 0.03);
+    EXPECT_NEAR(f.distance(), 0.29, 0.002) << "restarted after " << i;  // not yet: two legs at once
+  }
   f.update(true, 0.03, true, 0.03);
   EXPECT_NEAR(f.distance(), 0.21, 1e-9);
   EXPECT_NEAR(f.angle(), 0.0, 1e-9);
+}
+
+TEST(WallFilter, TwoLegsUnderBothWhiskersAtOnceAreNoNewWall) {
+  // A few updates with both whiskers on legs nearer than the wall, then the wall again.
+  WallFilter f;
+  for (int i = 0; i < 50; ++i) f.update(true, 0.11, true, 0.11);
+  for (int i = 0; i < 5; ++i) f.update(true, 0.05, true, 0.04);
+  EXPECT_NEAR(f.distance(), 0.29, 0.002);
+  EXPECT_TRUE(f.update_whisker(0.12, 0.11));  // the wall is where it was
 }
 
 TEST(WallFilter, NeedsBothWhiskersToStart) {
