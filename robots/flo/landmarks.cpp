@@ -20,6 +20,11 @@ std::optional<std::pair<double, double>> meet(double x1, double y1, double a1, d
 
 }  // namespace
 
+// How far beyond the line's last contact (along it) the point lies.
+double LandmarkDetector::beyond(const Line& l, const std::pair<double, double>& m) {
+  return (m.first - l.lx) * std::cos(l.alpha) + (m.second - l.ly) * std::sin(l.alpha);
+}
+
 std::vector<Landmark> LandmarkDetector::update(const Input& in) {
   if (first_) {
     last_x_ = in.x, last_y_ = in.y;
@@ -55,6 +60,7 @@ void LandmarkDetector::wall_update(const Input& in, std::vector<Landmark>& out) 
       const double dx = cur_->lx - cur_->cx0, dy = cur_->ly - cur_->cy0;
       if (std::hypot(dx, dy) >= cfg_.pole_span) arc_ = Arc{cur_->lx, cur_->ly, std::atan2(dy, dx), in.theta, s_};
     }
+    cur_->lost = !front && !in.front_contact;
     if (cur_->hi - cur_->lo >= cfg_.min_line) {
       prev_ = cur_;
       front_seen_ = prev_->front_ended || front;
@@ -74,7 +80,8 @@ void LandmarkDetector::wall_update(const Input& in, std::vector<Landmark>& out) 
     const double bx = in.x + c * (cfg_.fwd_x + in.fr_m) + s * cfg_.fwd_y, by = in.y + s * (cfg_.fwd_x + in.fr_m) - c * cfg_.fwd_y;
     const double ahead = std::atan2(ay - by, ax - bx);  // from the right contact to the left one
     if (std::abs(wrap(ahead - (ref->alpha + M_PI / 2))) < cfg_.angle_tol / 2)
-      if (auto m = meet(ref->fx, ref->fy, ref->alpha, bx, by, ahead); m && !seen_near(inner_ahead_, m->first, m->second)) {
+      if (auto m = meet(ref->fx, ref->fy, ref->alpha, bx, by, ahead);
+          m && !seen_near(inner_ahead_, m->first, m->second) && !(ref->lost && beyond(*ref, *m) > cfg_.min_line)) {
         out.push_back({"inner_corner", 0.9, m->first, m->second, ref->alpha});
         inner_ahead_.push_back({m->first, m->second, s_, 0});
         side_.reset();
@@ -108,7 +115,12 @@ void LandmarkDetector::wall_update(const Input& in, std::vector<Landmark>& out) 
       const double gap = cur_->start_s - p.end_s;
       const double tol = cfg_.angle_tol;
       if (std::abs(turn + M_PI / 2) < tol && gap <= cfg_.corner_window) {
-        if (auto m = meet(p.fx, p.fy, p.alpha, fx, fy, alpha)) {
+        const auto m = meet(p.fx, p.fy, p.alpha, fx, fy, alpha);
+        if (m && p.lost && beyond(p, *m) > cfg_.min_line) {
+          // The old wall ended in an edge and this one lies across the gap beyond it (a
+          // cabinet's end short of the wall): the lines meet in the air.
+          if (new_outer(p.lx, p.ly)) out.push_back({"outer_corner", 0.8, p.lx, p.ly, p.alpha});
+        } else if (m) {
           if (!seen_near(inner_ahead_, m->first, m->second))
             out.push_back({"inner_corner", front_seen_ ? 0.9 : 0.6, m->first, m->second, alpha});
           inner_ = Corner{m->first, m->second, p.alpha, s_};
@@ -206,8 +218,8 @@ bool LandmarkDetector::off_walls(double x, double y) const {
 
 void LandmarkDetector::report_pole(double x, double y, double confidence, std::vector<Landmark>& out) {
   std::erase_if(poles_, [&](const Touch& t) { return s_ - t.s > 2.0; });
-  for (const auto& t : poles_)
-    if (std::hypot(t.x - x, t.y - y) < 0.2) return;
+  for (const auto& t : poles_)  // the same pole, felt by the other whisker (legs can be 0.2 m apart)
+    if (std::hypot(t.x - x, t.y - y) < cfg_.pole_span) return;
   poles_.push_back({x, y, s_});
   out.push_back({"pole", confidence, x, y, 0.0});
 }
@@ -218,8 +230,7 @@ void LandmarkDetector::pole_update(const Input& in, bool wall, std::vector<Landm
     return std::make_pair(in.x + c * mx - s * (cfg_.mount_y + dist), in.y + s * mx + c * (cfg_.mount_y + dist));
   };
   if (!wall) {
-    pole_.reset();
-    pole_too_wide_ = false;
+    pole_[0].reset(), pole_[1].reset();
     std::erase_if(front_hist_, [&](const Touch& t) { return s_ - t.s > 0.6; });
     if (in.front_touch && !in.rear_touch) {
       const auto [px, py] = point(cfg_.front_x, in.front_m);
@@ -242,35 +253,27 @@ void LandmarkDetector::pole_update(const Input& in, bool wall, std::vector<Landm
   fc.front_x = cfg_.front_x, fc.rear_x = cfg_.rear_x, fc.mount_y = cfg_.mount_y;
   WallFilter f(fc);
   f.set(WallFilter::Vec(in.d, in.psi), WallFilter::Mat::Identity());
-  bool near = false;
-  bool back_on_wall = false;  // a whisker that felt the pole feels the wall again
-  auto consider = [&](bool touch, double mx, double dist, bool is_front) {
-    if (!touch) return;
-    if (dist >= f.expected(mx) - cfg_.pole_nearer) {
-      if (pole_ && (is_front ? pole_->front : pole_->rear) && std::abs(dist - f.expected(mx)) < cfg_.pole_nearer)
-        back_on_wall = true;
+  auto consider = [&](int k, bool touch, double mx, double dist) {
+    auto& cl = pole_[k];
+    const bool near = touch && dist < f.expected(mx) - cfg_.pole_nearer;
+    if (near) {
+      const auto [px, py] = point(mx, dist);
+      if (!cl) cl = Cluster{};
+      cl->pts.emplace_back(px, py);
+      if (dist < cl->nearest) cl->nearest = dist, cl->nx = px, cl->ny = py;
+      for (const auto& [qx, qy] : cl->pts) cl->too_wide = cl->too_wide || std::hypot(qx - cl->nx, qy - cl->ny) > cfg_.pole_span;
       return;
     }
-    near = true;
-    const auto [px, py] = point(mx, dist);
-    if (!pole_) pole_ = Cluster{{}, 1e9, 0, 0, s_, false};
-    (is_front ? pole_->front : pole_->rear) = true;
-    pole_->pts.emplace_back(px, py);
-    if (dist < pole_->nearest) pole_->nearest = dist, pole_->nx = px, pole_->ny = py;
+    if (!cl) return;
+    // Let go: the wall goes on behind it (at a corner the whisker would find no wall, or
+    // another), and it was narrow.
+    const bool back_on_wall = touch && std::abs(dist - f.expected(mx)) < cfg_.pole_nearer;
+    if (!cl->too_wide && cl->pts.size() >= 3 && back_on_wall && off_walls(cl->nx, cl->ny))
+      report_pole(cl->nx, cl->ny, 0.9, out);
+    cl.reset();
   };
-  consider(in.front_touch, cfg_.front_x, in.front_m, true);
-  consider(in.rear_touch, cfg_.rear_x, in.rear_m, false);
-  if (!pole_) return;
-  double spread = 0;
-  for (const auto& [px, py] : pole_->pts) spread = std::max(spread, std::hypot(px - pole_->nx, py - pole_->ny));
-  if (spread > cfg_.pole_span) pole_too_wide_ = true;
-  if (!near) {
-    // The wall goes on behind it (at a corner the whisker would find no wall, or another).
-    if (!pole_->reported && !pole_too_wide_ && pole_->pts.size() >= 3 && back_on_wall && off_walls(pole_->nx, pole_->ny))
-      report_pole(pole_->nx, pole_->ny, 0.9, out);
-    pole_.reset();
-    pole_too_wide_ = false;
-  }
+  consider(0, in.front_touch, cfg_.front_x, in.front_m);
+  consider(1, in.rear_touch, cfg_.rear_x, in.rear_m);
 }
 
 }  // namespace flo

@@ -9,7 +9,8 @@
 //                 about 90 deg: the corner is where the two lines meet,
 //   outer_corner  the wall is lost without a front contact and the next is turned left by
 //                 about 90 deg (the lines' meeting point), or by about 180 deg round a thin
-//                 end (the wall's last contact),
+//                 end (the wall's last contact), or right by about 90 deg (a wall across a
+//                 gap beyond its end: the wall's last contact, and no inner corner),
 //   door          the wall is lost and found again on the same line after a gap of a
 //                 door's width (the gap's middle),
 //   pole          a left whisker feels something much nearer than the wall (or with no
@@ -79,8 +80,10 @@ class LandmarkDetector {
     double x0 = 0, y0 = 0, lo = 0, hi = 0;  // first foot point; the span followed along the line
     bool contact = false;              // (cx0, cy0): its first contact point
     double cx0 = 0, cy0 = 0;
+    bool lost = false;                 // it ended with the whiskers sliding off, no front contact
   };
   void pole_update(const Input& in, bool wall, std::vector<Landmark>& out);
+  static double beyond(const Line& l, const std::pair<double, double>& m);
   void wall_update(const Input& in, std::vector<Landmark>& out);
 
   LandmarkConfig cfg_;
@@ -94,16 +97,16 @@ class LandmarkDetector {
     double x, y, alpha, s;
   };
   std::optional<Corner> inner_;
-  // Pole cluster: contact points nearer than the wall, or with no wall.
+  // Pole clusters, one per left whisker (front, rear): its contact points nearer than the
+  // wall. Each whisker's own: the whiskers are 0.24 m apart, so with two legs closer than
+  // that (two desks side by side) the front one feels the second while the rear one still
+  // feels the first, and one cluster of both was too wide for a pole.
   struct Cluster {
     std::vector<std::pair<double, double>> pts;
     double nearest = 1e9, nx = 0, ny = 0;
-    double start_s = 0;
-    bool reported = false;
-    bool front = false, rear = false;  // which whiskers felt it
+    bool too_wide = false;
   };
-  std::optional<Cluster> pole_;
-  bool pole_too_wide_ = false;
+  std::optional<Cluster> pole_[2];
   // Without a wall: where the front whisker alone touched (x, y, odometer); a pole is a
   // point the rear whisker then touches too, Flo having driven past it.
   struct Touch {

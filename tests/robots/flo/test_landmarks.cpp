@@ -78,6 +78,29 @@ TEST(Landmarks, AFrontContactAndARightTurnOntoANewWallIsAnInnerCorner) {
   EXPECT_EQ(r.count("outer_corner"), 0);
 }
 
+TEST(Landmarks, AWallAcrossTheGapBeyondAnEndIsAnOuterCornerThereAndNoInnerCorner) {
+  // A cabinet's face y = 1 ends at x = 1.92; the room's wall x = 2.6 stands across the gap
+  // beyond it. Flo drives on without contact, meets the wall ahead and turns right onto it.
+  Track r;
+  double x = 0.5, y = 0.71;
+  r.follow(x, y, 0.0, 1.3);  // the last contacts at about x = 1.92
+  for (int i = 0; i < 100; ++i, x += 0.002) r.lost(x, y, 0.0, false, 1);
+  for (int i = 0; i < 40; ++i) {  // both front whiskers on the wall ahead, turning right
+    LandmarkDetector::Input in;
+    in.x = x, in.y = y, in.theta = -0.02 * i;
+    in.front_contact = in.fl_touch = in.fr_touch = true;
+    in.fl_m = in.fr_m = 0.1;
+    r.step(in);
+  }
+  double x2 = 2.31, y2 = 0.71;
+  r.follow(x2, y2, -M_PI / 2, 0.3);
+  EXPECT_EQ(r.count("inner_corner"), 0);
+  ASSERT_EQ(r.count("outer_corner"), 1);
+  const auto* c = r.first("outer_corner");
+  EXPECT_NEAR(c->x, 1.92, 0.02);
+  EXPECT_NEAR(c->y, 1.0, 0.01);
+}
+
 TEST(Landmarks, LosingTheWallAndALeftTurnOntoTheNextIsAnOuterCorner) {
   // Wall y = 1 ends at (2, 1) (its far side goes up, x = 2, towards +y).
   Track r;
@@ -149,6 +172,36 @@ TEST(Landmarks, ALegBetweenTheWhiskerAndTheWallIsAPole) {
   const auto* p = r.first("pole");
   EXPECT_NEAR(p->y, 0.95, 1e-6);
   EXPECT_NEAR(p->x, 0.86 + 0.12, 0.01);
+}
+
+TEST(Landmarks, TwoLegsNearerThanTheWhiskersSpacingAreTwoPoles) {
+  // Two desks side by side: their back legs 0.2 m apart, 5 cm in front of the wall y = 1.
+  // The whiskers are 0.24 m apart, so the front one feels the second leg while the rear one
+  // still feels the first; each whisker's contacts are its own cluster.
+  Track r;
+  const double legs[] = {1.0, 1.2};
+  auto reading = [&](double wx) {
+    for (const double l : legs)
+      if (std::abs(wx - l) < 0.02) return 0.06;
+    return 0.11;
+  };
+  double y = 0.71;
+  for (double x = 0; x < 1.6; x += 0.002) {
+    LandmarkDetector::Input in;
+    in.x = x, in.y = y, in.filter_valid = true, in.d = 0.29;
+    in.front_touch = in.rear_touch = true;
+    in.front_m = reading(x + 0.12), in.rear_m = reading(x - 0.12);
+    r.step(in);
+  }
+  std::vector<double> xs;
+  for (const auto& l : r.seen)
+    if (l.kind == "pole") {
+      xs.push_back(l.x);
+      EXPECT_NEAR(l.y, 0.95, 1e-6);
+    }
+  ASSERT_EQ(xs.size(), 2u);
+  EXPECT_NEAR(xs[0], 1.0, 0.025);
+  EXPECT_NEAR(xs[1], 1.2, 0.025);
 }
 
 TEST(Landmarks, NothingIsRecognisedWhileTheWheelsSlip) {
