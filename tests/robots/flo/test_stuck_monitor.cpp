@@ -1,6 +1,7 @@
 // The wedge check on scripted odometry and sonar.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -41,6 +42,48 @@ TEST(StuckMonitor, DrivingByOdometryWhileTheEchoBehindStaysIsAWedge) {
   flo::StuckMonitor m;
   double t = 0;
   EXPECT_TRUE(run(m, 0.0, 0.0, 3.0, t, 0.2));
+}
+
+// Driving north by odometry for 3 s with the echoes ahead and behind given, the heading
+// wobbling by +-6 deg; the left one (90 deg) at `left` m, the others moving with the wobble.
+bool wobbling(double ahead, double behind, double left) {
+  flo::StuckMonitor m;
+  bool stuck = false;
+  double x = 0;
+  for (int i = 0; i < 300; ++i, x += 0.002) {
+    std::vector<double> sonar;
+    if (i % 10 == 0)
+      for (int k = 0; k < 8; ++k)
+        sonar.push_back(k == 0 ? ahead : k == 4 ? behind : k == 2 ? left : 1.0 + 0.1 * std::sin(0.5 * i + k));
+    stuck = m.update(0.01 * i, x, 0, 0.1 * std::sin(0.05 * i), kAngles, sonar, 3.0) || stuck;
+  }
+  return stuck;
+}
+
+TEST(StuckMonitor, DrivingByOdometryWhileOnlyTheSideEchoesWobbleIsAWedge) {
+  // A caster caught on a cable: the wheels slip, the heading wobbles and moves the echoes at
+  // the sides by 10 cm, the wall 2.5 m behind stays where it is.
+  EXPECT_TRUE(wobbling(3.0, 2.5, 0.1));
+}
+
+TEST(StuckMonitor, AnEchoAheadThatIsTheBeamGrazingTheWallAlongsideIsNone) {
+  // Following a wall 0.29 m to the left (its echo 0.09 m from the ring): the edges of the
+  // beams ahead and behind meet it at 0.29 / sin(0.175) = 1.67 m however far Flo drives.
+  EXPECT_FALSE(wobbling(1.67, 1.67, 0.09));
+}
+
+TEST(StuckMonitor, AnEchoBehindThatDrivingTakesOutOfRangeIsNone) {
+  // Driving away from a wall 2.95 m behind: it leaves the sonar's 3 m within the window.
+  flo::StuckMonitor m;
+  bool stuck = false;
+  double x = 0;
+  for (int i = 0; i < 300; ++i, x += 0.002) {
+    std::vector<double> sonar;
+    if (i % 10 == 0)
+      for (int k = 0; k < 8; ++k) sonar.push_back(k == 4 ? std::min(3.0, 2.95 + x) : k == 2 ? 0.37 : 3.0);
+    stuck = m.update(0.01 * i, x, 0, 0, kAngles, sonar, 3.0) || stuck;
+  }
+  EXPECT_FALSE(stuck);
 }
 
 TEST(StuckMonitor, DrivingWhileTheEchoesMoveIsNone) {
