@@ -55,24 +55,27 @@ def test_flo_stack(tmp_path):
     if DURATION >= 600:
         assert swept >= 0.8, f"only {100 * swept:.1f}% of the wall-zone litter in piles"
 
-    # Landmarks against truth: the issue asks 90% precision and 80% recall. The 10 minutes of
-    # seed 1 reach 0.95 and 0.76 (seeds 2 and 3: 0.95/0.72, 0.94/0.79); recall is short of
-    # the issue's figure (outer corners at cabinet ends and the inner corners beside them),
-    # named in the issue's note. The 2 minutes on vcan pass few landmarks, so there the
-    # bounds only catch a regression.
+    # Landmarks against truth: the issue asks 90% precision and 80% recall. The 10 minutes
+    # reach 0.98 and 0.83 (63 of 64 reports real, 24 of the 29 passed reported) on seeds 1, 2
+    # and 3. The 2 minutes on vcan pass few landmarks, so there the bounds only catch a
+    # regression.
     assert lm["reported"] >= 5 and lm["passed"] >= 5
     long_run = DURATION >= 600
     assert lm["precision"] >= (0.9 if long_run else 0.75)
-    assert lm["recall"] >= (0.7 if long_run else 0.4)
+    assert lm["recall"] >= (0.8 if long_run else 0.4)
 
-    # Collisions (body or wheels against anything but the floor and cables), each named with
-    # what was touched: seed 1 has 14 in 10 minutes (13 of them the left wheel against the
-    # back legs of the desks along the walls, once a lap), against 0 asked.
+    # Collisions (body or tyres against anything but the floor and cables), each named with
+    # what was touched: 0 asked. Seeds 1-3 have one, at 9.4 s, before Flo has found a wall:
+    # driving north from its start its body's front left corner meets the corner of the
+    # cabinet at (0.28, 4.0), which lies between the front left whisker (0.10 m left of the
+    # centre) and the body's side (0.18 m), where neither whisker nor sonar looks. After that
+    # none (there were 13 more while the sim's wheels were spheres standing 4 cm out of the
+    # body, against the desks' back legs).
     events = [e for e in rep["collision_events"] if e["robot"] == "flo"]
     assert len(events) == flo["collisions"]
     assert all(e["with"] and e["part"] in ("chassis", "left wheel", "right wheel") for e in events)
-    if long_run:
-        assert flo["collisions"] <= 20, events
+    late = [e for e in events if e["t"] > 15.0]
+    assert not late, late
 
     # Learning: the correlations keep Figure 8's signs (the learnt file is saved on stop).
     w = flo_run.learnt_correlations(os.path.join(out, "flo.learnt.yaml"))
