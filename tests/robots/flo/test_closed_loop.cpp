@@ -108,14 +108,14 @@ TEST(FloClosedLoop, SweepsTheLabForTenMinutes) {
   ASSERT_GE(loop.world().piles().size(), 1u);
   for (const auto& p : loop.world().piles())
     EXPECT_GE(flo::test::wall_distance(loop.world().scenario(), p.x, p.y), 0.4) << "pile at " << p.x << "," << p.y;
-  // 37% (it was 67%, then 81%): this path's first Timer runs out at the start of the north
-  // wall's desk, before a back leg was felt, so its dump turns out under the desk, and at
-  // 540 s Flo is caught under the chair before the central desks (the stack's path: 98%).
-  EXPECT_GE(wall_zone_in_piles(loop), 0.35 * loop.world().metrics().litter.wall_zone_initial);
+  // 68% (it was 37% while the sim's wheel spheres caught legs the tyres pass; before that
+  // 67%, then 81%): this path's first Timer runs out at the start of the north wall's desk,
+  // before a back leg was felt, so its dump turns out under the desk (the stack's path: 98%).
+  EXPECT_GE(wall_zone_in_piles(loop), 0.6 * loop.world().metrics().litter.wall_zone_initial);
   ASSERT_GE(ms.all.reported, 10);
   ASSERT_GE(ms.all.passed, 10);
   EXPECT_GE(double(ms.all.real) / ms.all.reported, 0.8);
-  EXPECT_GE(double(ms.all.passed_reported) / ms.all.passed, 0.55);  // 0.69 measured
+  EXPECT_GE(double(ms.all.passed_reported) / ms.all.passed, 0.7);  // 0.83 measured (precision 0.81)
   expect_figure8_signs(loop);
 }
 

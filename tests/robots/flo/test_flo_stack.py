@@ -40,7 +40,7 @@ def test_flo_stack(tmp_path):
 
     # Wall following along straight walls, against truth: 2 cm RMS or better.
     assert flo["wall_set_distance_m"] == flo_run.FLO_CFG["wall"]["set_distance_m"]
-    # (the 2-minute vcan run is about the bus: 5 s of straight wall is enough there)
+    # (a shorter run, FLO_DURATION below 600, is about the bus: 5 s of straight wall is enough)
     assert flo["wall_samples"] >= 100 * (30 if DURATION >= 600 else 5), "too little straight-wall following"
     assert flo["wall_distance_rms_m"] <= 0.02
 
@@ -57,8 +57,8 @@ def test_flo_stack(tmp_path):
 
     # Landmarks against truth: the issue asks 90% precision and 80% recall. The 10 minutes
     # reach 0.98 and 0.83 (63 of 64 reports real, 24 of the 29 passed reported) on seeds 1, 2
-    # and 3. The 2 minutes on vcan pass few landmarks, so there the bounds only catch a
-    # regression.
+    # and 3, on udpmc and on vcan alike. A shorter run passes few landmarks, so there the
+    # bounds only catch a regression.
     assert lm["reported"] >= 5 and lm["passed"] >= 5
     long_run = DURATION >= 600
     assert lm["precision"] >= (0.9 if long_run else 0.75)
@@ -82,7 +82,7 @@ def test_flo_stack(tmp_path):
     # Figure 8's Follow->Timer is positive: corr = (2Bt - Rf)/2N is positive when more than a
     # third of the Follow episodes end at the Timer. Follow now rounds inner corners itself
     # (an echo ahead is a hit only where no front whisker feels the wall), so 13 of seed 1's
-    # 23 end there (+0.13 learnt; it was -0.19 when 18 of 37 ended at a Stop). In the 2-minute
+    # 23 end there (+0.13 learnt; it was -0.19 when 18 of 37 ended at a Stop). In a shorter
     # run it has had few episodes: there it must be learnt (moved from the designer's 0.8).
     if long_run:
         assert w[("Follow", "Timer")] > 0
