@@ -108,7 +108,10 @@ class Robot {
     if (started) run_to(next_tick_ * kSimTickUs, true);
     else unit.stop();
     thread.join();
-    for (int i = 0; i < 20; ++i) watcher.handle(5);
+    // What the unit published is all on its way: take it until the wire has been quiet for
+    // 200 ms (a fixed 20 tries lost the last states on a loaded machine: 28 of 32).
+    for (int i = 0; i < 1000 && watcher.handle(200); ++i) {
+    }
   }
 
   // Snapshot of the network after each tick, by spreading step (written by the unit thread).

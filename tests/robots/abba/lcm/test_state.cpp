@@ -103,7 +103,8 @@ TEST(AbbaLcmState, TenHertzOnTheWallClock) {
   const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(5);
   while (node.published() < 21 && std::chrono::steady_clock::now() < until) watcher.handle(20);
   th.join();
-  for (int i = 0; i < 20; ++i) watcher.handle(5);
+  for (int i = 0; i < 1000 && watcher.handle(200); ++i) {  // the rest, until the wire is quiet
+  }
   ASSERT_GE(recv.size(), 20u);
   const double mean_s = static_cast<double>(recv.back() - recv.front()) * 1e-6 / static_cast<double>(recv.size() - 1);
   EXPECT_NEAR(mean_s, 0.1, 0.01) << recv.size() << " messages";
