@@ -71,6 +71,10 @@ stuck:                            # wheels turning, nothing moving (high-centred
   window_s: 5.0
   sonar_change_m: 0.05
   hold_s: 3.0
+turn_guard:                       # turning sweeps the box's corners (steer.hpp turn_guard)
+  corner_m: 0.29                  # their reach from the centre: hypot(0.20 + 0.03 bumper, 0.18) (0: off)
+  margin_m: 0.05
+  speed_m_s: 0.1                  # straight away from what is beside Joh first
 dodge:                            # people walk their paths and do not avoid Joh
   range_m: 0.9                    # an echo this near...
   closing_m_s: 0.3                # ...closing this fast (after Joh's own motion)

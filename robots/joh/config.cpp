@@ -67,6 +67,9 @@ JohConfig JohConfig::load(pal::Params& p) {
   c.approach_range_m = p.get<double>("dodge.range_m", c.approach_range_m);
   c.approach_speed = p.get<double>("dodge.closing_m_s", c.approach_speed);
   c.dodge_hold_s = p.get<double>("dodge.hold_s", c.dodge_hold_s);
+  c.turn_corner_m = p.get<double>("turn_guard.corner_m", c.turn_corner_m);
+  c.turn_margin_m = p.get<double>("turn_guard.margin_m", c.turn_margin_m);
+  c.turn_away_speed = p.get<double>("turn_guard.speed_m_s", c.turn_away_speed);
   c.flo_seen_hold_s = p.get<double>("flo.seen_hold_s", c.flo_seen_hold_s);
   c.flo_known_s = p.get<double>("flo.known_s", c.flo_known_s);
   c.flo_look_s = p.get<double>("flo.look_s", c.flo_look_s);

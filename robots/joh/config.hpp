@@ -66,6 +66,11 @@ struct JohConfig {
   double approach_range_m = 0.9;    // an echo this near, closing faster than approach_speed
   double approach_speed = 0.3;      // m/s (after Joh's own motion): someone walking at Joh
   double dodge_hold_s = 1.8;        // Dodge moves away this long
+  // A turn sweeps the box's corners out to corner_m from the centre: with an echo beside
+  // Joh within that (and the margin), it first moves straight away (turn_guard, steer.hpp).
+  double turn_corner_m = 0.29;      // hypot(0.20 + 0.03, 0.18); 0: off
+  double turn_margin_m = 0.05;
+  double turn_away_speed = 0.1;     // m/s
   // Flo.
   double flo_seen_hold_s = 2.5;     // FloInView held this long after a visible pose (frame time)
   double flo_known_s = 30.0;        // a pose of Flo this recent is where Joh looks for it

@@ -56,4 +56,33 @@ Steer steer(const std::vector<Point>& obstacles, double desired, double speed, c
   return out;
 }
 
+TurnGuarded turn_guard(const SonarScan& s, double v, double w, const JohConfig& c) {
+  TurnGuarded g{v, w, false};
+  if (c.turn_corner_m <= 0 || std::abs(w) < 0.05 || !s.valid) return g;
+  double nearest = c.turn_corner_m + c.turn_margin_m, bearing = 0;
+  bool beside = false;
+  for (std::size_t i = 0; i < s.angle.size() && i < s.range.size(); ++i) {
+    if (s.range[i] >= s.max_range - 1e-3 || std::abs(std::sin(s.angle[i])) < 0.5) continue;
+    const double d = s.ring_radius + s.range[i];
+    if (d < nearest) nearest = d, bearing = s.angle[i], beside = true;
+  }
+  if (!beside) return g;
+  // The corner nearest it swings away from it turning one way: right for something ahead
+  // of the axle on the left (or behind it on the right), left otherwise. Beside the axle
+  // either way brings a corner round.
+  const double side = std::sin(bearing) * std::cos(bearing);
+  const double safe = std::abs(side) < 0.1 ? 0.0 : side > 0 ? -1.0 : 1.0;
+  if (safe * w > 0) return g;
+  g.held = true;
+  g.w = 0;
+  const bool ahead = std::cos(bearing) > 0;
+  if (clearance(sonar_points(s), ahead ? M_PI : 0.0, c.half_width) > 0.3) {
+    g.v = ahead ? -c.turn_away_speed : c.turn_away_speed;  // straight away from it
+  } else {
+    g.v = 0;
+    g.w = safe * std::abs(w);  // no way out along the axis: the turn that frees the corner
+  }
+  return g;
+}
+
 }  // namespace joh

@@ -34,4 +34,17 @@ struct Steer {
 // desired: heading wanted (robot frame, rad); speed: cruising speed.
 Steer steer(const std::vector<Point>& obstacles, double desired, double speed, const JohConfig& c);
 
+// A command (v, w) made safe for what stands beside Joh: turning, the corners of its box
+// sweep out to c.turn_corner_m from the centre, so an echo at the side (more than 30 deg
+// off the axis) nearer than that plus the margin may be struck (people stop beside a
+// robot; Joh turning on the spot hit them). A turn that swings the nearest corner away
+// from the nearest such echo goes ahead; another waits while Joh moves straight away from
+// it (back from one ahead of the axle, on from one behind it), or, with no way out along
+// the axis, becomes that turn. Unchanged when nothing is that near, or the guard is off.
+struct TurnGuarded {
+  double v = 0, w = 0;
+  bool held = false;  // the turn was held
+};
+TurnGuarded turn_guard(const SonarScan& s, double v, double w, const JohConfig& c);
+
 }  // namespace joh

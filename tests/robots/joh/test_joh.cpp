@@ -109,6 +109,53 @@ TEST(Steer, StraightWhenClearTurnsAwayFromAWall) {
   EXPECT_NEAR(clearance(pts, 0.0, c.half_width), 0.4 * std::cos(0.17), 1e-9);
 }
 
+TEST(Steer, ATurnWaitsForWhatStandsBesideAndJohMovesStraightAwayFirst) {
+  JohConfig c = config();
+  c.turn_corner_m = 0.29, c.turn_margin_m = 0.05, c.turn_away_speed = 0.1;
+  const std::vector<double> a = {0, M_PI / 4, M_PI / 2, 3 * M_PI / 4, M_PI, 5 * M_PI / 4, 3 * M_PI / 2, 7 * M_PI / 4};
+  auto scan = [&](int k, double r) {
+    SonarScan s{true, a, std::vector<double>(8, 3.0), 3.0, 0.2};
+    if (k >= 0) s.range[static_cast<std::size_t>(k)] = r;
+    return s;
+  };
+  // Nothing near: the command as it was.
+  auto g = turn_guard(scan(-1, 0), 0.0, 0.8, c);
+  EXPECT_FALSE(g.held);
+  EXPECT_EQ(g.w, 0.8);
+  // A person 0.05 m from the ring at the front left (45 deg): 0.25 m from the centre, inside
+  // the corners' sweep. A left turn (the front left corner towards it) waits while Joh
+  // backs straight away; a right turn swings that corner away and goes ahead.
+  g = turn_guard(scan(1, 0.05), 0.0, 0.8, c);
+  EXPECT_TRUE(g.held);
+  EXPECT_EQ(g.w, 0.0);
+  EXPECT_DOUBLE_EQ(g.v, -0.1);
+  EXPECT_FALSE(turn_guard(scan(1, 0.05), 0.0, -0.8, c).held);
+  // Behind on the right (225 deg): a left turn swings the rear right corner into it, so it
+  // waits and Joh drives on, forwards; a right turn goes ahead.
+  g = turn_guard(scan(5, 0.05), 0.0, 0.8, c);
+  EXPECT_TRUE(g.held);
+  EXPECT_DOUBLE_EQ(g.v, 0.1);
+  EXPECT_FALSE(turn_guard(scan(5, 0.05), 0.0, -0.8, c).held);
+  // Beside the axle (90 deg) either turn waits. With a wall 0.1 m behind too, there is no
+  // way back: it stands.
+  EXPECT_TRUE(turn_guard(scan(2, 0.05), 0.0, -0.8, c).held);
+  auto boxed = scan(1, 0.05);
+  boxed.range[4] = 0.1;
+  g = turn_guard(boxed, 0.0, 0.8, c);
+  EXPECT_TRUE(g.held);
+  EXPECT_EQ(g.v, 0.0);
+  EXPECT_DOUBLE_EQ(g.w, -0.8);  // the turn that frees the corner instead
+  // Straight ahead is no matter for a turn (a corner never sweeps there); 0.2 m at the side
+  // (0.4 m from the centre) is clear of the sweep.
+  EXPECT_FALSE(turn_guard(scan(0, 0.05), 0.0, 0.8, c).held);
+  EXPECT_FALSE(turn_guard(scan(2, 0.2), 0.0, 0.8, c).held);
+  // Driving straight is no turn.
+  EXPECT_FALSE(turn_guard(scan(1, 0.05), 0.3, 0.0, c).held);
+  // Off.
+  c.turn_corner_m = 0;
+  EXPECT_FALSE(turn_guard(scan(1, 0.05), 0.0, 0.8, c).held);
+}
+
 cleaning::litter_seen_t litter_at(const JohConfig& c, int64_t utime, double x, double y, float strength = 1.0f) {
   cleaning::litter_seen_t m{};
   m.utime = utime;
