@@ -13,3 +13,12 @@ add_test(NAME joh_stack_lockstep
 set_tests_properties(joh_stack_lockstep PROPERTIES LABELS integration TIMEOUT 900
   ENVIRONMENT "CLEANING_BUILD_DIR=${CMAKE_BINARY_DIR}")
 cleaning_mission_tests(joh_stack_lockstep)
+
+# report.json's robots.joh figures (scripts/lib/joh_report.py) on a run.lcmlog written by
+# hand, each figure against the number it must be.
+add_test(NAME joh_report
+  COMMAND ${CMAKE_SOURCE_DIR}/.venv/bin/python -m pytest -q -p no:cacheprovider
+          ${CMAKE_CURRENT_SOURCE_DIR}/test_joh_report.py
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+set_tests_properties(joh_report PROPERTIES LABELS unit TIMEOUT 60
+  ENVIRONMENT "CLEANING_BUILD_DIR=${CMAKE_BINARY_DIR};PYTHONDONTWRITEBYTECODE=1")
