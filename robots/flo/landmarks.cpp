@@ -20,9 +20,10 @@ std::optional<std::pair<double, double>> meet(double x1, double y1, double a1, d
 
 }  // namespace
 
-// How far beyond the line's last contact (along it) the point lies.
-double LandmarkDetector::beyond(const Line& l, const std::pair<double, double>& m) {
-  return (m.first - l.lx) * std::cos(l.alpha) + (m.second - l.ly) * std::sin(l.alpha);
+// Whether the line ended in an edge (lost, no front contact) and the point lies beyond it
+// along it, by more than a line needs to count: a meeting point there is in the air.
+bool LandmarkDetector::beyond_its_end(const Line& l, const std::pair<double, double>& m) const {
+  return l.lost && (m.first - l.lx) * std::cos(l.alpha) + (m.second - l.ly) * std::sin(l.alpha) > cfg_.min_line;
 }
 
 std::vector<Landmark> LandmarkDetector::update(const Input& in) {
@@ -81,7 +82,7 @@ void LandmarkDetector::wall_update(const Input& in, std::vector<Landmark>& out) 
     const double ahead = std::atan2(ay - by, ax - bx);  // from the right contact to the left one
     if (std::abs(wrap(ahead - (ref->alpha + M_PI / 2))) < cfg_.angle_tol / 2)
       if (auto m = meet(ref->fx, ref->fy, ref->alpha, bx, by, ahead);
-          m && !seen_near(inner_ahead_, m->first, m->second) && !(ref->lost && beyond(*ref, *m) > cfg_.min_line)) {
+          m && !seen_near(inner_ahead_, m->first, m->second) && !beyond_its_end(*ref, *m)) {
         out.push_back({"inner_corner", 0.9, m->first, m->second, ref->alpha});
         inner_ahead_.push_back({m->first, m->second, s_, 0});
         side_.reset();
@@ -116,7 +117,7 @@ void LandmarkDetector::wall_update(const Input& in, std::vector<Landmark>& out) 
       const double tol = cfg_.angle_tol;
       if (std::abs(turn + M_PI / 2) < tol && gap <= cfg_.corner_window) {
         const auto m = meet(p.fx, p.fy, p.alpha, fx, fy, alpha);
-        if (m && p.lost && beyond(p, *m) > cfg_.min_line) {
+        if (m && beyond_its_end(p, *m)) {
           // The old wall ended in an edge and this one lies across the gap beyond it (a
           // cabinet's end short of the wall): the lines meet in the air.
           if (new_outer(p.lx, p.ly)) out.push_back({"outer_corner", 0.8, p.lx, p.ly, p.alpha});

@@ -83,7 +83,7 @@ class LandmarkDetector {
     bool lost = false;                 // it ended with the whiskers sliding off, no front contact
   };
   void pole_update(const Input& in, bool wall, std::vector<Landmark>& out);
-  static double beyond(const Line& l, const std::pair<double, double>& m);
+  bool beyond_its_end(const Line& l, const std::pair<double, double>& m) const;
   void wall_update(const Input& in, std::vector<Landmark>& out);
 
   LandmarkConfig cfg_;

@@ -20,26 +20,27 @@ bool StuckMonitor::update(double t, double x, double y, double theta, const std:
   if (!turned && !drove) return false;
   // Driving: the echoes ahead and behind that no side wall explains (the beam's edge ray
   // meets a wall at lateral distance L at range L / sin(half_beam)).
-  auto side = [&](const std::vector<double>& r, std::size_t i) {
+  // Which of the window's first echoes count, decided once for the window.
+  const auto& r = a.ranges;
+  auto grazing = [&](std::size_t i) {
     for (std::size_t j = 0; j < r.size() && j < angles.size(); ++j)
       if (std::abs(std::sin(angles[j])) > 0.9 && r[j] < sonar_max - 0.01 &&
           std::abs(cfg_.ring_radius + r[j] - r[i] * std::sin(cfg_.half_beam)) < cfg_.graze_tol)
         return true;
     return false;
   };
-  auto counts = [&](const std::vector<double>& r, std::size_t i) {
-    if (turned) return true;
-    return i < angles.size() && std::abs(std::cos(angles[i])) > 0.9 && !side(r, i);
-  };
+  std::vector<bool> counts(r.size(), turned);
   bool fore_aft = false;
-  for (std::size_t i = 0; i < a.ranges.size(); ++i)
-    if (a.ranges[i] < sonar_max - 0.01 && counts(a.ranges, i)) fore_aft = true;
+  for (std::size_t i = 0; !turned && i < r.size() && i < angles.size(); ++i) {
+    counts[i] = std::abs(std::cos(angles[i])) > 0.9 && !grazing(i);
+    fore_aft = fore_aft || (counts[i] && r[i] < sonar_max - 0.01);
+  }
   if (!turned && !fore_aft) return false;
   int echoes = 0;
   for (const auto& s : hist_) {
     if (s.ranges.size() != a.ranges.size()) return false;
     for (std::size_t i = 0; i < s.ranges.size(); ++i) {
-      if (!counts(a.ranges, i)) continue;
+      if (!counts[i]) continue;
       const bool none_then = a.ranges[i] >= sonar_max - 0.01, none_now = s.ranges[i] >= sonar_max - 0.01;
       if (none_then && none_now) continue;  // no echo: says nothing
       if (!turned && none_then != none_now) return false;  // driven out of (or into) its range
