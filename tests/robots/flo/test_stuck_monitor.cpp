@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <vector>
 
 #include "robots/flo/stuck_monitor.hpp"
@@ -44,20 +45,27 @@ TEST(StuckMonitor, DrivingByOdometryWhileTheEchoBehindStaysIsAWedge) {
   EXPECT_TRUE(run(m, 0.0, 0.0, 3.0, t, 0.2));
 }
 
-// Driving north by odometry for 3 s with the echoes ahead and behind given, the heading
-// wobbling by +-6 deg; the left one (90 deg) at `left` m, the others moving with the wobble.
-bool wobbling(double ahead, double behind, double left) {
+// Driving at 0.2 m/s by odometry for 3 s, the heading wobbling by `wobble` rad; each sonar
+// reading (every 0.1 s) is range(k, i, x) for sonar k at tick i, x driven.
+bool driving(double wobble, const std::function<double(int, int, double)>& range) {
   flo::StuckMonitor m;
   bool stuck = false;
   double x = 0;
   for (int i = 0; i < 300; ++i, x += 0.002) {
     std::vector<double> sonar;
     if (i % 10 == 0)
-      for (int k = 0; k < 8; ++k)
-        sonar.push_back(k == 0 ? ahead : k == 4 ? behind : k == 2 ? left : 1.0 + 0.1 * std::sin(0.5 * i + k));
-    stuck = m.update(0.01 * i, x, 0, 0.1 * std::sin(0.05 * i), kAngles, sonar, 3.0) || stuck;
+      for (int k = 0; k < 8; ++k) sonar.push_back(range(k, i, x));
+    stuck = m.update(0.01 * i, x, 0, wobble * std::sin(0.05 * i), kAngles, sonar, 3.0) || stuck;
   }
   return stuck;
+}
+
+// Driving with the heading wobbling by +-6 deg and the echoes ahead and behind given; the
+// left one (90 deg) at `left` m, the others moving with the wobble.
+bool wobbling(double ahead, double behind, double left) {
+  return driving(0.1, [&](int k, int i, double) {
+    return k == 0 ? ahead : k == 4 ? behind : k == 2 ? left : 1.0 + 0.1 * std::sin(0.5 * i + k);
+  });
 }
 
 TEST(StuckMonitor, DrivingByOdometryWhileOnlyTheSideEchoesWobbleIsAWedge) {
@@ -74,16 +82,7 @@ TEST(StuckMonitor, AnEchoAheadThatIsTheBeamGrazingTheWallAlongsideIsNone) {
 
 TEST(StuckMonitor, AnEchoBehindThatDrivingTakesOutOfRangeIsNone) {
   // Driving away from a wall 2.95 m behind: it leaves the sonar's 3 m within the window.
-  flo::StuckMonitor m;
-  bool stuck = false;
-  double x = 0;
-  for (int i = 0; i < 300; ++i, x += 0.002) {
-    std::vector<double> sonar;
-    if (i % 10 == 0)
-      for (int k = 0; k < 8; ++k) sonar.push_back(k == 4 ? std::min(3.0, 2.95 + x) : k == 2 ? 0.37 : 3.0);
-    stuck = m.update(0.01 * i, x, 0, 0, kAngles, sonar, 3.0) || stuck;
-  }
-  EXPECT_FALSE(stuck);
+  EXPECT_FALSE(driving(0.0, [](int k, int, double x) { return k == 4 ? std::min(3.0, 2.95 + x) : k == 2 ? 0.37 : 3.0; }));
 }
 
 TEST(StuckMonitor, DrivingWhileTheEchoesMoveIsNone) {
