@@ -48,6 +48,7 @@ seek:
   speed_m_s: 0.2
   hit_turn_s: 0.8                 # turning right on the spot after a front hit
   corner_memory_s: 4.0
+  ahead_left_m: 0.0               # seeking straight, a front-left (45 deg) sonar echo nearer than this turns right on the spot: an edge between the front-left whisker and the body side (0: off). 0.20 ends the start collision with cabinet[2] on seeds 1, 2, 3 and 5, but the changed path leads seed 4 and the in-process lab run under desk[0] into chair[0]'s legs (40 and 28 collisions)
   corner_speed_m_s: 0.12
   corner_turn_rad_s: 0.7
   inner_corner_creep_m_s: 0.03    # Follow: creeping while turning right at a front contact

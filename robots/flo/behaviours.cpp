@@ -279,6 +279,12 @@ class ReverseTurnCm final : public abba::CompetenceModule {
     } else if (bb_.s.t - bb_.last_wall_t < c.corner_memory_s) {
       bb_.cmd.v = c.corner_speed;
       bb_.cmd.w = c.corner_turn;
+    } else if (c.seek_ahead_left > 0 && bb_.sonar_min(M_PI / 4, 0.3) < c.seek_ahead_left) {
+      // A face across the path ahead-left, its edge maybe between the front-left whisker
+      // and the body's side, where nothing else looks: turn right on the spot to bring it
+      // alongside the left whiskers, as at an inner corner, before the body meets it.
+      bb_.cmd.v = 0;
+      bb_.cmd.w = -c.stop_turn;
     } else {
       bb_.cmd.v = c.seek_speed;
       bb_.cmd.w = 0;

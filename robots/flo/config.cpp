@@ -46,6 +46,7 @@ FloConfig FloConfig::load(pal::Params& p) {
   c.seek_speed = p.get<double>("seek.speed_m_s", c.seek_speed);
   c.hit_turn_s = p.get<double>("seek.hit_turn_s", c.hit_turn_s);
   c.corner_memory_s = p.get<double>("seek.corner_memory_s", c.corner_memory_s);
+  c.seek_ahead_left = p.get<double>("seek.ahead_left_m", c.seek_ahead_left);
   c.corner_speed = p.get<double>("seek.corner_speed_m_s", c.corner_speed);
   c.corner_turn = p.get<double>("seek.corner_turn_rad_s", c.corner_turn);
   c.corner_creep = p.get<double>("seek.inner_corner_creep_m_s", c.corner_creep);

@@ -45,6 +45,7 @@ struct FloConfig {
   double seek_speed = 0.2;            // m/s straight ahead to find a wall
   double hit_turn_s = 0.8;            // s turning right after a front hit
   double corner_memory_s = 4.0;       // after losing a wall this recently, arc round its end
+  double seek_ahead_left = 0.0;       // m: seeking straight, a front-left (45 deg) echo nearer turns right (0: off)
   double corner_speed = 0.12;         // m/s round an outer corner
   double corner_turn = 0.7;           // rad/s round an outer corner (left)
   double corner_creep = 0.03;         // m/s while turning right at a front contact (inner corner)

@@ -276,3 +276,48 @@ robots:
 }
 
 }  // namespace
+
+namespace {
+
+// Seeking its first wall, Flo drives at a cabinet whose corner lies between the front-left
+// whisker (0.10 m left of the centre) and the body's side (0.18 m): no whisker and no
+// forward beam looks there (the lab's start, cabinet[2]). The front-left sonar's echo of
+// the cabinet's face turns it right before the body meets the corner; without that rule
+// the body strikes it.
+cleaning::sim::Scenario blind_spot_cabinet() {
+  return cleaning::sim::parseScenario(R"(
+name: blind_spot
+floor: [0, 0, 4, 5]
+walls:
+  - {from: [0, 0], to: [4, 0]}
+  - {from: [4, 0], to: [4, 5]}
+  - {from: [4, 5], to: [0, 5]}
+  - {from: [0, 5], to: [0, 0]}
+cabinets:
+  - {center: [0.28, 3.0], size: [0.45, 1.0]}
+litter: {wall_zone: 0, open_floor: 0}
+robots:
+  - {name: flo, kind: flo, pose: [0.62, 1.0, 90]}
+)",
+                                      "blind_spot");
+}
+
+TEST(FloClosedLoop, AnEdgeInTheFrontBlindSpotIsTurnedAwayFromBySonar) {
+  flo::FloConfig on = flo::test::load_config();
+  on.seek_ahead_left = 0.20;  // off in config/flo.yaml (see there)
+  WorldLoop loop(blind_spot_cabinet(), on);
+  loop.run(20.0);
+  for (const auto& e : loop.world().collisions())
+    ADD_FAILURE() << e.t << " s " << e.part << " against " << e.other << " at (" << e.x << ", " << e.y << ")";
+  EXPECT_EQ(loop.stats().collisions, 0);
+  // It went on to follow the cabinet: its left whiskers found a wall.
+  EXPECT_GT(loop.brain().blackboard().last_wall_t, 0.0);
+
+  flo::FloConfig off = flo::test::load_config();
+  off.seek_ahead_left = 0;
+  WorldLoop blind(blind_spot_cabinet(), off);
+  blind.run(20.0);
+  EXPECT_GE(blind.stats().collisions, 1) << "the corner was not in the blind spot: the test shows nothing";
+}
+
+}  // namespace
