@@ -17,6 +17,8 @@ litter:                         # the interest operator over the normalised grid
   max_intensity: 255
   max_range_m: 4.0
   max_candidates: 10
+  flat_neutral: true            # flat cells (walls, furniture faces) count as carpet for the operator: their low values
+                                # kept piles near the horizon or by a wall from closing their zero crossing (pipeline.cpp)
 
 flo:                            # tracking Flo's marker (on its top)
   marker: {length_m: 0.36, width_m: 0.30, height_m: 0.33}

@@ -1,5 +1,6 @@
 #include "vision_server/server/pipeline.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -63,6 +64,7 @@ PipelineConfig PipelineConfig::from_params(pal::Params& p) {
   in.max_intensity = p.get<double>("litter.max_intensity", in.max_intensity);
   c.litter.max_range_m = p.get<double>("litter.max_range_m", c.litter.max_range_m);
   c.litter.max_candidates = p.get<int>("litter.max_candidates", c.litter.max_candidates);
+  c.litter.flat_neutral = p.get<bool>("litter.flat_neutral", c.litter.flat_neutral);
   if (c.litter.max_candidates < 1 || c.litter.max_candidates > 100)
     throw pal::Error("{}: key 'litter.max_candidates': must be 1..100, got {}", p.where("litter.max_candidates"), c.litter.max_candidates);
   InterestOperator check(in);  // throws on a bad combination
@@ -161,6 +163,29 @@ FrameOutput Pipeline::on_frame(const image_t& img) {
   return out;
 }
 
+// Flat cells (a wall, a cabinet's face: too little texture to be carpet) are no litter, but
+// their values (low: a flat patch matches the carpet's templates in its own way) made the
+// interest operator's response positive over the rows below them, so that a pile within a
+// few cells of the horizon or of furniture never closed its zero crossing (no pile seen
+// beyond 2.2 m, nor a pile by a wall from further off). For the interest operator they
+// take the median value of the textured cells, as if carpet.
+namespace {
+cv::Mat1f neutral_flat_cells(const cv::Mat1f& values, const cv::Mat1b& flat) {
+  std::vector<float> textured;
+  for (int r = 0; r < values.rows; ++r)
+    for (int c = 0; c < values.cols; ++c)
+      if (!flat(r, c)) textured.push_back(values(r, c));
+  if (textured.empty() || textured.size() == values.total()) return values;
+  std::nth_element(textured.begin(), textured.begin() + static_cast<std::ptrdiff_t>(textured.size() / 2), textured.end());
+  const float median = textured[textured.size() / 2];
+  cv::Mat1f out = values.clone();
+  for (int r = 0; r < values.rows; ++r)
+    for (int c = 0; c < values.cols; ++c)
+      if (flat(r, c)) out(r, c) = median;
+  return out;
+}
+}  // namespace
+
 void Pipeline::stage_free_space_and_litter(const GrayView& g, const image_t& img, FrameOutput& out) {
   if (!free_space_) return;
   const FreeSpaceCalibration& cal = free_space_->calibration();
@@ -171,11 +196,12 @@ void Pipeline::stage_free_space_and_litter(const GrayView& g, const image_t& img
   }
   double t = now_ms();
   FreeSpaceResult fs = free_space_->detect(g);
+  cv::Mat1b flat = cv::Mat1b::zeros(fs.value.rows, fs.value.cols);
   if (config_.min_texture > 0) {
     const cv::Mat1f tex = cell_texture(g, free_space_->grid().geometry(), cal.grid.template_size);
     for (int r = 0; r < tex.rows; ++r)
       for (int c = 0; c < tex.cols; ++c)
-        if (tex(r, c) < config_.min_texture * fs.gain) fs.free(r, c) = 0;
+        if (tex(r, c) < config_.min_texture * fs.gain) fs.free(r, c) = 0, flat(r, c) = 1;
   }
   free_space_t m;
   m.utime = img.utime;
@@ -198,7 +224,8 @@ void Pipeline::stage_free_space_and_litter(const GrayView& g, const image_t& img
   ic.min_intensity *= fs.gain;
   ic.max_intensity = std::min(255.0, ic.max_intensity * fs.gain);
   InterestOperator op(ic);
-  const auto points = op.find(fs.value, free_space_->grid().geometry(), g, camera_ ? &*camera_ : nullptr);
+  const auto points = op.find(config_.litter.flat_neutral ? neutral_flat_cells(fs.value, flat) : fs.value,
+                              free_space_->grid().geometry(), g, camera_ ? &*camera_ : nullptr);
   litter_seen_t l;
   l.utime = img.utime;
   l.frame = img.frame;

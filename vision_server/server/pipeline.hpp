@@ -31,6 +31,7 @@ struct LitterConfig {
   InterestConfig interest{1.0, 0.25, 3, 95, 255};  // min_intensity is at the calibration's brightness
   double max_range_m = 4.0;   // candidates farther than this (or above the horizon) are dropped
   int max_candidates = 10;
+  bool flat_neutral = true;   // flat cells count as carpet for the interest operator (pipeline.cpp)
 };
 
 struct PipelineConfig {

@@ -8,6 +8,7 @@
 #include <cstdio>
 
 #include "tests/vision_server/accuracy/accuracy_common.hpp"
+#include "pal/core/params.hpp"
 #include "vision_server/server/pipeline.hpp"
 
 namespace cleaning::vision::simscene {
@@ -77,6 +78,93 @@ TEST(LitterAccuracy, PilesFoundAgainstTruePilesInView) {
   EXPECT_GE(precision, 0.9);
   EXPECT_GE(recall, 0.2);
   EXPECT_LT(percentile(err, 0.5), 0.08);
+}
+
+}  // namespace
+}  // namespace cleaning::vision::simscene
+
+namespace cleaning::vision::simscene {
+namespace {
+
+constexpr double kRanges[] = {1.2, 1.6, 2.0, 2.4, 2.8};
+
+// Piles found (a candidate within 0.25 m) of 12 views at each of kRanges: 0.3 rad left,
+// ahead and right, from four places and headings; and the candidates that were no pile.
+struct ByRange {
+  int found[5] = {}, views[5] = {}, other = 0;
+};
+
+ByRange recall_by_range(const PipelineConfig& cfg, const FreeSpaceCalibration& cal, int particles) {
+  ByRange out;
+  const double bearings[] = {-0.3, 0.0, 0.3};
+  for (int i = 0; i < 5; ++i)
+    for (double b : bearings)
+      for (int k = 0; k < 4; ++k) {
+        SceneSpec s;
+        s.seed = 100 + static_cast<uint64_t>(k);
+        s.room_w = 8, s.room_h = 8;
+        s.joh_x = 3.55 + 0.3 * k, s.joh_y = 1.2, s.joh_heading_deg = 90 + 57.29578 * b + 3.0 * k;
+        const double th = s.joh_heading_deg / 57.29578 - b, r = kRanges[i];
+        // Spread as the sim's brush leaves a pile of this many particles.
+        s.piles = {{s.joh_x + r * std::cos(th), s.joh_y + r * std::sin(th), particles, 0.06 * std::sqrt(particles / 50.0)}};
+        auto w = make_world(s);
+        const int joh = w->robotIndex("joh");
+        Pipeline p(cfg, cal);
+        p.set_camera(camera_of(*w, joh));
+        const cv::Mat img = render(*w, joh);
+        image_t m;
+        m.utime = 0, m.frame = 1, m.width = static_cast<int16_t>(img.cols), m.height = static_cast<int16_t>(img.rows);
+        m.size = img.cols * img.rows;
+        m.data.assign(img.data, img.data + m.size);
+        const FrameOutput o = p.on_frame(m);
+        if (!o.litter) continue;
+        const Eigen::Vector2d truth = to_robot(*w, joh, s.piles[0].x, s.piles[0].y);
+        bool hit = false;
+        for (int c = 0; c < o.litter->n; ++c) {
+          const auto j = static_cast<std::size_t>(c);
+          const Eigen::Vector2d d(o.litter->floor_x[j], o.litter->floor_y[j]);
+          if ((truth - d).norm() < 0.25)
+            hit = true;
+          else
+            ++out.other;
+        }
+        ++out.views[i];
+        out.found[i] += hit;
+      }
+  return out;
+}
+
+void print(const char* what, int particles, const ByRange& r) {
+  std::printf("%s, pile of %d particles:", what, particles);
+  for (int i = 0; i < 5; ++i) std::printf("  %.1f m %d/%d", kRanges[i], r.found[i], r.views[i]);
+  std::printf("  (%d candidates no pile)\n", r.other);
+}
+
+// Flo's piles as Joh meets them (45 to 86 particles), with the vision server's own
+// configuration and calibration (config/vision_server.yaml), from 1.2 to 2.8 m. The flat
+// cells above the floor (the room's walls at the horizon) count as carpet for the interest
+// operator (litter.flat_neutral); with their own low values a pile beyond 2.2 m was never
+// isolated. The grid (16 by 12 cells of 20 pixels) still loses a pile beyond about 2.5 m.
+TEST(LitterAccuracy, FloSizedPilesByRange) {
+  pal::Params params = pal::Params::load(std::string(CLEANING_SOURCE_DIR) + "/config/vision_server.yaml");
+  PipelineConfig cfg = PipelineConfig::from_params(params);
+  const FreeSpaceCalibration cal =
+      FreeSpaceCalibration::load(std::string(CLEANING_SOURCE_DIR) + "/config/vision/free_space_joh.yaml");
+  ASSERT_TRUE(cfg.litter.flat_neutral);
+  const ByRange small = recall_by_range(cfg, cal, 45), large = recall_by_range(cfg, cal, 86);
+  PipelineConfig own = cfg;
+  own.litter.flat_neutral = false;
+  const ByRange before = recall_by_range(own, cal, 86);
+  print("flat cells neutral", 45, small);
+  print("flat cells neutral", 86, large);
+  print("flat cells their own values", 86, before);
+  // Measured: 45 particles 8 9 8 0 0, 86 particles 11 10 12 7 0 (of 12); before 11 10 6 0 0.
+  EXPECT_GE(small.found[1], 8);
+  EXPECT_GE(small.found[2], 7);
+  EXPECT_GE(large.found[2], 11);
+  EXPECT_GE(large.found[3], 5);
+  EXPECT_EQ(small.other + large.other, 0);
+  EXPECT_LE(before.found[3], 1) << "the horizon no longer hides far piles: this test shows nothing";
 }
 
 }  // namespace
