@@ -75,6 +75,7 @@ turn_guard:                       # turning sweeps the box's corners (steer.hpp 
   corner_m: 0.29                  # their reach from the centre: hypot(0.20 + 0.03 bumper, 0.18) (0: off)
   margin_m: 0.05
   speed_m_s: 0.1                  # straight away from what is beside Joh first
+  away_half_width_m: 0.2          # the box's half width and 2 cm: moving along the axis, an echo beside beyond this passes
 dodge:                            # people walk their paths and do not avoid Joh
   range_m: 0.9                    # an echo this near...
   closing_m_s: 0.3                # ...closing this fast (after Joh's own motion)

@@ -75,12 +75,22 @@ TurnGuarded turn_guard(const SonarScan& s, double v, double w, const JohConfig& 
   if (safe * w > 0) return g;
   g.held = true;
   g.w = 0;
-  const bool ahead = std::cos(bearing) > 0;
-  if (clearance(sonar_points(s), ahead ? M_PI : 0.0, c.half_width) > 0.3) {
-    g.v = ahead ? -c.turn_away_speed : c.turn_away_speed;  // straight away from it
+  // Straight away from it along the axis: back from one ahead of the axle, on from one
+  // behind it; from one beside the axle, whichever way is open. The way is judged for the
+  // box itself (steering's corridor is wider: an echo beside the axle closed both ways, and
+  // Joh stood still beside a desk leg for 700 s of team seed 2).
+  const auto pts = sonar_points(s);
+  const bool fwd = clearance(pts, 0.0, c.turn_away_half_width) > 0.3;
+  const bool back = clearance(pts, M_PI, c.turn_away_half_width) > 0.3;
+  const double along = std::cos(bearing);
+  const double dir = along > 0.1 ? (back ? -1.0 : 0.0) : along < -0.1 ? (fwd ? 1.0 : 0.0) : fwd ? 1.0 : back ? -1.0 : 0.0;
+  if (dir != 0) {
+    g.v = dir * c.turn_away_speed;
   } else {
+    // No way out along the axis: the turn that frees the corner; beside the axle neither
+    // does, and standing still frees nothing: the turn asked, slowly.
     g.v = 0;
-    g.w = safe * std::abs(w);  // no way out along the axis: the turn that frees the corner
+    g.w = safe != 0 ? safe * std::abs(w) : std::clamp(w, -0.3, 0.3);
   }
   return g;
 }

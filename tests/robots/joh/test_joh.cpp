@@ -145,6 +145,24 @@ TEST(Steer, ATurnWaitsForWhatStandsBesideAndJohMovesStraightAwayFirst) {
   EXPECT_TRUE(g.held);
   EXPECT_EQ(g.v, 0.0);
   EXPECT_DOUBLE_EQ(g.w, -0.8);  // the turn that frees the corner instead
+  // Beside the axle, whichever way along the axis is open for the box: forwards first, and
+  // back when the front is shut (Joh stood still for 700 s beside a desk leg at 90 degrees
+  // of team seed 2, the echo's beam closing both ways of steering's wider corridor).
+  g = turn_guard(scan(2, 0.05), 0.0, 0.8, c);
+  EXPECT_TRUE(g.held);
+  EXPECT_EQ(g.w, 0.0);
+  EXPECT_DOUBLE_EQ(g.v, 0.1);
+  auto nose = scan(2, 0.05);
+  nose.range[0] = 0.05;
+  g = turn_guard(nose, 0.0, 0.8, c);
+  EXPECT_EQ(g.w, 0.0);
+  EXPECT_DOUBLE_EQ(g.v, -0.1);
+  // With both ways shut it does not stand for ever: the turn asked, slowly.
+  auto shut = nose;
+  shut.range[4] = 0.05;
+  g = turn_guard(shut, 0.0, 0.8, c);
+  EXPECT_EQ(g.v, 0.0);
+  EXPECT_DOUBLE_EQ(g.w, 0.3);
   // Straight ahead is no matter for a turn (a corner never sweeps there); 0.2 m at the side
   // (0.4 m from the centre) is clear of the sweep.
   EXPECT_FALSE(turn_guard(scan(0, 0.05), 0.0, 0.8, c).held);
