@@ -239,27 +239,32 @@ robots:
 
 namespace {
 
-// Cabinets as the lab's: 5.5 cm off the wall, with sides of 0.45 m between the wall and
-// their front. Following round one, Flo passes an inner corner (wall to side), an outer
-// corner (side to front), another outer corner and, after a side shorter than Flo is long,
-// the inner corner where that side meets the wall again: all four are reported.
-TEST(FloClosedLoop, TheCornersOfACabinetAgainstTheWallAreReported) {
-  auto sc = cleaning::sim::parseScenario(R"(
-name: cabinets
+// A 4 m by 5 m room of four walls and what `rest` (scenario YAML) puts in it.
+cleaning::sim::Scenario room_4_by_5(const std::string& name, const std::string& rest) {
+  return cleaning::sim::parseScenario("name: " + name + R"(
 floor: [0, 0, 4, 5]
 walls:
   - {from: [0, 0], to: [4, 0]}
   - {from: [4, 0], to: [4, 5]}
   - {from: [4, 5], to: [0, 5]}
   - {from: [0, 5], to: [0, 0]}
+)" + rest,
+                                      name);
+}
+
+// Cabinets as the lab's: 5.5 cm off the wall, with sides of 0.45 m between the wall and
+// their front. Following round one, Flo passes an inner corner (wall to side), an outer
+// corner (side to front), another outer corner and, after a side shorter than Flo is long,
+// the inner corner where that side meets the wall again: all four are reported.
+TEST(FloClosedLoop, TheCornersOfACabinetAgainstTheWallAreReported) {
+  auto sc = room_4_by_5("cabinets", R"(
 cabinets:
   - {center: [2.0, 0.28], size: [0.8, 0.45]}
   - {center: [0.28, 3.0], size: [0.45, 1.0]}
 litter: {wall_zone: 20, open_floor: 0}
 robots:
   - {name: flo, kind: flo, pose: [3.71, 1.5, -90]}
-)",
-                                         "cabinets");
+)");
   WorldLoop loop(std::move(sc));
   loop.run(150.0);
   report("cabinets", loop);
@@ -285,21 +290,13 @@ namespace {
 // the cabinet's face turns it right before the body meets the corner; without that rule
 // the body strikes it.
 cleaning::sim::Scenario blind_spot_cabinet() {
-  return cleaning::sim::parseScenario(R"(
-name: blind_spot
-floor: [0, 0, 4, 5]
-walls:
-  - {from: [0, 0], to: [4, 0]}
-  - {from: [4, 0], to: [4, 5]}
-  - {from: [4, 5], to: [0, 5]}
-  - {from: [0, 5], to: [0, 0]}
+  return room_4_by_5("blind_spot", R"(
 cabinets:
   - {center: [0.28, 3.0], size: [0.45, 1.0]}
 litter: {wall_zone: 0, open_floor: 0}
 robots:
   - {name: flo, kind: flo, pose: [0.62, 1.0, 90]}
-)",
-                                      "blind_spot");
+)");
 }
 
 TEST(FloClosedLoop, AnEdgeInTheFrontBlindSpotIsTurnedAwayFromBySonar) {

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <vector>
 
+#include "cleaning/image_t.hpp"
 #include "tests/vision_server/accuracy/sim_scenes.hpp"
 
 namespace cleaning::vision::simscene {
@@ -20,6 +21,15 @@ inline const FreeSpaceCalibration& calibration(int degree) {
   static const FreeSpaceCalibration flat = calibrate_in_sim(bare_carpet_room(7), calibration_config(0));
   static const FreeSpaceCalibration lens = calibrate_in_sim(bare_carpet_room(7), calibration_config(4));
   return degree == 0 ? flat : lens;
+}
+
+// A rendered grey image as the camera's message to the server.
+inline image_t image_message(const cv::Mat& img, int64_t frame = 1, int64_t utime = 0) {
+  image_t m;
+  m.utime = utime, m.frame = frame, m.width = static_cast<int16_t>(img.cols), m.height = static_cast<int16_t>(img.rows);
+  m.size = img.cols * img.rows;
+  m.data.assign(img.data, img.data + m.size);
+  return m;
 }
 
 inline double percentile(std::vector<double> v, double p) {

@@ -38,11 +38,7 @@ TEST(LitterAccuracy, PilesFoundAgainstTruePilesInView) {
     Pipeline p(cfg, calibration(4));
     p.set_camera(cam);
     const cv::Mat img = render(*w, joh);
-    image_t m;
-    m.utime = 0, m.frame = 1, m.width = static_cast<int16_t>(img.cols), m.height = static_cast<int16_t>(img.rows);
-    m.size = img.cols * img.rows;
-    m.data.assign(img.data, img.data + m.size);
-    const FrameOutput out = p.on_frame(m);
+    const FrameOutput out = p.on_frame(image_message(img));
     ASSERT_TRUE(out.litter);
     std::vector<Eigen::Vector2d> truth;
     for (const PileSpec& q : s.piles) {
@@ -112,11 +108,7 @@ ByRange recall_by_range(const PipelineConfig& cfg, const FreeSpaceCalibration& c
         Pipeline p(cfg, cal);
         p.set_camera(camera_of(*w, joh));
         const cv::Mat img = render(*w, joh);
-        image_t m;
-        m.utime = 0, m.frame = 1, m.width = static_cast<int16_t>(img.cols), m.height = static_cast<int16_t>(img.rows);
-        m.size = img.cols * img.rows;
-        m.data.assign(img.data, img.data + m.size);
-        const FrameOutput o = p.on_frame(m);
+        const FrameOutput o = p.on_frame(image_message(img));
         if (!o.litter) continue;
         const Eigen::Vector2d truth = to_robot(*w, joh, s.piles[0].x, s.piles[0].y);
         bool hit = false;
