@@ -52,6 +52,15 @@ look:                             # Wander looks where the floor was not seen la
   max_turn_rad: 1.0               # headings considered (the camera sees +-0.5 rad: floor abeam always looks stale)
   min_gain_m2: 0.5
   turn_bias: 1.0
+  patrol:                         # the floor seen longest ago, anywhere Joh has seen floor (look_map.hpp oldest_seen)
+    on: false                     # off: only the corridor ahead is weighed (the keys above). On, team seeds 1-6
+                                  # vacuumed 0.50/0.105/0.1625/0.3675/0.3675/0.3625 against 0.3025/0.37/0.475/0.6025/0.5/0.305
+                                  # off: Joh at the walls put Flo off its path (10-18 Flo collisions, against 1-11)
+    per_m_s: 20.0                 # s of age a goal 1 m further must have over a nearer one
+    max_age_s: 600.0              # ages capped at this
+    timeout_s: 60.0               # a goal not seen again by then is given up
+    reach_m: 0.8                  # nearer than this: reached
+    tried_m: 0.75                 # a goal reached or given up keeps the cells this near from being goals for stale_s
 litter:
   merge_m: 0.35
   min_strength: 0.25
@@ -100,6 +109,11 @@ pile:
   search_s: 10.0
   expire_s: 180.0
   done_m: 0.5
+  look_back:                      # a pile just driven over is looked at again (one pass misses what lay beside the track)
+    hits: 3                       # a target seen in this many frames is a pile (0: never look back)
+    near_m: 0.6                   # not again within this...
+    every_s: 60.0                 # ...this recently
+    expire_s: 40.0                # not done by then: dropped
 radio:                            # acknowledge and retry (robots/base/reliable_radio.hpp)
   retry_s: 0.5
   max_tries: 20

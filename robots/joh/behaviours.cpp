@@ -81,7 +81,13 @@ class WanderCm final : public abba::CompetenceModule {
     }
     double desired = 0.6 * std::sin(bb_.s.t / 23.0) * std::sin(bb_.s.t / 7.1);
     JohConfig sc = c;
-    if (look && have_aim_) {
+    if (look && c.patrol_on && patrol(pose)) {
+      // The patrol's goal, the floor seen longest ago, before the corridor ahead: that
+      // alone kept Joh in one part of the lab, where floor seen two minutes ago was stale
+      // again, and it never came to the piles by the far walls.
+      desired = wrap(std::atan2(goal_.y - pose.y, goal_.x - pose.x) - pose.theta);
+      sc.wander_turn_bias = c.look_turn_bias;
+    } else if (look && have_aim_) {
       desired = wrap(aim_ - pose.theta);
       sc.wander_turn_bias = c.look_turn_bias;  // hold to it more firmly than to the drift
     }
@@ -100,11 +106,30 @@ class WanderCm final : public abba::CompetenceModule {
   }
 
  private:
+  // Keeps a patrol goal: a new one once the last was seen again, reached or timed out.
+  bool patrol(const Pose& pose) {
+    const auto& c = bb_.cfg;
+    const double now = bb_.s.t;
+    auto& map = bb_.per.look_map();
+    const bool done = have_goal_ && (map.last_seen(goal_) > goal_t_ || distance(goal_, {pose.x, pose.y}) < c.patrol_reach_m ||
+                                     now - goal_t_ > c.patrol_timeout_s);
+    if (done) map.tried(goal_, c.patrol_tried_m, now), have_goal_ = false, ++bb_.patrol_goals;
+    if (!have_goal_ && now >= next_goal_) {
+      next_goal_ = now + c.look_replan_s;
+      if (const auto g = map.oldest_seen({pose.x, pose.y}, now, c.look_stale_s, c.patrol_per_m, c.patrol_max_age_s))
+        goal_ = *g, goal_t_ = now, have_goal_ = true;
+    }
+    return have_goal_;
+  }
+
   Blackboard& bb_;
   bool sonar_only_;
   int turn_dir_ = 0;
   double next_plan_ = 0, aim_ = 0;
   bool have_aim_ = false;
+  Point goal_{};
+  double goal_t_ = 0, next_goal_ = 0;
+  bool have_goal_ = false;
 };
 
 // Vacuum: servo on the interest operator's litter (its image position to the floor, kept
@@ -124,6 +149,7 @@ class VacuumCm final : public abba::CompetenceModule {
       // Driven over it (or past it): done. Near an announced pile, that pile is done.
       if (PileEstimate* p = bb_.per.pile(); p && distance(p->p, t->p) < c.pile_done_m + 0.5)
         bb_.per.pile_finished(p->id, true);
+      if (c.look_back_hits > 0 && t->hits >= c.look_back_hits) bb_.per.look_back_at(t->p);
       bb_.per.target_done(t->id);
       return CmStatus::Finished;
     }
@@ -337,6 +363,9 @@ class GoToPileCm final : public abba::CompetenceModule {
     } else {
       bb_.cmd.v = 0;
       bb_.cmd.w = std::clamp(1.5 * e, -c.max_turn, c.max_turn);
+      // Too near for the camera (it sees the floor from blind_zone_m): facing it, back off.
+      if (d < c.blind_zone_m && std::abs(e) < 0.3 && clearance(sonar_points(bb_.s.sonar), M_PI, c.half_width) > 0.3)
+        bb_.cmd.v = -0.12;
     }
     return CmStatus::Running;
   }
@@ -427,6 +456,8 @@ void register_joh_types(abba::Registry& r, Blackboard& bb) {
     if (!p) return 0.0;
     const Point q = to_local(b->per.pose(), p->p);
     const double d = std::hypot(q.x, q.y), e = std::abs(std::atan2(q.y, q.x));
+    // Where the camera sees it (a look back starts on top of it: GoToPile backs off first).
+    if (p->look_back && d < b->cfg.blind_zone_m) return 0.0;
     return d <= b->cfg.pile_view_m + 0.1 && (e < b->cfg.pile_facing_rad || d < 0.45) ? 1.0 : 0.0;
   });
   auto cm = [&r](const std::string& type, std::function<std::unique_ptr<abba::CompetenceModule>()> make) {

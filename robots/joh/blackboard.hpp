@@ -34,6 +34,7 @@ struct Blackboard {
   Command cmd;
   double last_bump_t = -1e9, last_bump_angle = 0;
   int64_t bumps = 0;       // presses (rising edges)
+  int64_t patrol_goals = 0;  // patrol goals reached, seen again or given up (Wander)
   int64_t turns_held = 0;  // control ticks a turn waited for something beside Joh (turn_guard)
   bool was_pressed = false;
   // Stuck (wheels turning, nothing moving: high-centred on a cable): the odometry says Joh

@@ -41,6 +41,12 @@ JohConfig JohConfig::load(pal::Params& p) {
   c.look_max_turn = p.get<double>("look.max_turn_rad", c.look_max_turn);
   c.look_min_gain = p.get<double>("look.min_gain_m2", c.look_min_gain);
   c.look_turn_bias = p.get<double>("look.turn_bias", c.look_turn_bias);
+  c.patrol_on = p.get<bool>("look.patrol.on", c.patrol_on);
+  c.patrol_per_m = p.get<double>("look.patrol.per_m_s", c.patrol_per_m);
+  c.patrol_max_age_s = p.get<double>("look.patrol.max_age_s", c.patrol_max_age_s);
+  c.patrol_timeout_s = p.get<double>("look.patrol.timeout_s", c.patrol_timeout_s);
+  c.patrol_reach_m = p.get<double>("look.patrol.reach_m", c.patrol_reach_m);
+  c.patrol_tried_m = p.get<double>("look.patrol.tried_m", c.patrol_tried_m);
   c.pid.kp = p.get<double>("vacuum.pid.kp", c.pid.kp);
   c.pid.ki = p.get<double>("vacuum.pid.ki", c.pid.ki);
   c.pid.kd = p.get<double>("vacuum.pid.kd", c.pid.kd);
@@ -85,6 +91,10 @@ JohConfig JohConfig::load(pal::Params& p) {
   c.track_near_m = p.get<double>("flo.track_near_m", c.track_near_m);
   c.track_resend_s = p.get<double>("flo.track_resend_s", c.track_resend_s);
   c.pile_view_m = p.get<double>("pile.view_m", c.pile_view_m);
+  c.look_back_hits = p.get<int>("pile.look_back.hits", c.look_back_hits);
+  c.look_back_m = p.get<double>("pile.look_back.near_m", c.look_back_m);
+  c.look_back_every_s = p.get<double>("pile.look_back.every_s", c.look_back_every_s);
+  c.look_back_expire_s = p.get<double>("pile.look_back.expire_s", c.look_back_expire_s);
   c.pile_facing_rad = p.get<double>("pile.facing_rad", c.pile_facing_rad);
   c.pile_search_s = p.get<double>("pile.search_s", c.pile_search_s);
   c.pile_expire_s = p.get<double>("pile.expire_s", c.pile_expire_s);

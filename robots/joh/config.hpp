@@ -45,6 +45,13 @@ struct JohConfig {
   double look_max_turn = 1.0;       // rad: headings considered
   double look_min_gain = 0.3;       // m^2: less stale floor than this anywhere: drift as before
   double look_turn_bias = 1.0;      // steering's pull to that heading (steer.turn_bias's role)
+  // The patrol (look_map.hpp oldest_seen): Wander heads for the floor seen longest ago.
+  bool patrol_on = false;           // off: only the corridor ahead is weighed (look.* above)
+  double patrol_per_m = 20.0;       // s of age a goal 1 m further must have over a nearer one
+  double patrol_max_age_s = 600.0;  // ages are capped at this
+  double patrol_timeout_s = 60.0;   // a goal not seen again by then is given up
+  double patrol_reach_m = 0.8;      // nearer than this: reached
+  double patrol_tried_m = 0.75;     // a goal reached or given up keeps the cells this near from being goals
   // Vacuum servo (interest operator target, PID on bearing).
   PidGains pid;
   double vacuum_speed = 0.18;       // m/s approaching litter
@@ -87,6 +94,10 @@ struct JohConfig {
   double track_near_m = 1.0;        // closer to Flo than this: back away while tracking
   // Piles.
   double pile_view_m = 1.4;         // GoToPile stops this far short, facing the pile
+  int look_back_hits = 3;           // a target seen in this many frames is a pile: look back at it once vacuumed (0: never)
+  double look_back_m = 0.6;         // ...unless looked back at within this...
+  double look_back_every_s = 60.0;  // ...this recently
+  double look_back_expire_s = 40.0; // a look back not done by then is dropped
   double pile_facing_rad = 0.35;
   double pile_search_s = 10.0;      // at the pile: look, then sweep; then a blind pass
   double pile_expire_s = 180.0;

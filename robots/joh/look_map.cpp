@@ -1,12 +1,14 @@
 #include "robots/joh/look_map.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace joh {
 
 LookMap::LookMap(double cell_m, double half_extent_m)
     : cell_(cell_m), half_(half_extent_m), n_(static_cast<int>(std::ceil(2 * half_extent_m / cell_m))),
-      t_(static_cast<std::size_t>(n_) * static_cast<std::size_t>(n_), static_cast<float>(kNever)) {}
+      t_(static_cast<std::size_t>(n_) * static_cast<std::size_t>(n_), static_cast<float>(kNever)),
+      tried_(t_.size(), static_cast<float>(kNever)) {}
 
 int LookMap::index(const Point& p) const {
   const int i = static_cast<int>(std::floor((p.x + half_) / cell_)), j = static_cast<int>(std::floor((p.y + half_) / cell_));
@@ -43,6 +45,29 @@ double LookMap::stale_along(const Pose& pose, double phi, double near, double fa
   for (int k : counted)
     if (now - t_[static_cast<std::size_t>(k)] > stale_s) stale += cell_ * cell_;
   return stale;
+}
+
+std::optional<Point> LookMap::oldest_seen(const Point& from, double now, double min_age_s, double per_m,
+                                          double max_age_s) const {
+  std::optional<Point> best;
+  double best_score = -1e18;
+  for (int j = 0; j < n_; ++j)
+    for (int i = 0; i < n_; ++i) {
+      const auto k = static_cast<std::size_t>(j * n_ + i);
+      if (t_[k] <= kNever || now - t_[k] < min_age_s || now - tried_[k] < min_age_s) continue;
+      const Point c{(i + 0.5) * cell_ - half_, (j + 0.5) * cell_ - half_};
+      const double score = std::min(now - t_[k], max_age_s) - per_m * distance(c, from);
+      if (score > best_score) best_score = score, best = c;
+    }
+  return best;
+}
+
+void LookMap::tried(const Point& p, double radius, double now) {
+  for (double dy = -radius; dy <= radius + 1e-9; dy += cell_)
+    for (double dx = -radius; dx <= radius + 1e-9; dx += cell_) {
+      if (std::hypot(dx, dy) > radius + 1e-9) continue;
+      if (const int k = index({p.x + dx, p.y + dy}); k >= 0) tried_[static_cast<std::size_t>(k)] = static_cast<float>(now);
+    }
 }
 
 }  // namespace joh

@@ -5,6 +5,7 @@
 // in view from about 0.9 to 3 m ahead; so Wander heads where the floor has not been looked
 // at for a while instead of drifting at random. Built from Joh's own vision and odometry
 // only. Pure logic.
+#include <optional>
 #include <vector>
 
 #include "robots/joh/geometry.hpp"
@@ -25,6 +26,16 @@ class LookMap {
   double stale_along(const Pose& pose, double phi, double near, double far, double w, double now,
                      double stale_s) const;
 
+  // The patrol's next goal (Wander): of the cells once seen as free floor (floor Joh can
+  // reach and see, not the inside of the desk island, which the camera never sees) and not
+  // tried lately, the one longest unseen, its age capped at max_age_s, less per_m seconds
+  // for each metre from `from`; only cells unseen for min_age_s count. Its centre, or none.
+  std::optional<Point> oldest_seen(const Point& from, double now, double min_age_s, double per_m,
+                                   double max_age_s) const;
+  // A goal that was reached, or not in time: the cells within radius of p are not goals
+  // again until min_age_s after now.
+  void tried(const Point& p, double radius, double now);
+
   static constexpr double kNever = -1e9;
 
  private:
@@ -32,6 +43,7 @@ class LookMap {
   double cell_, half_;
   int n_;
   std::vector<float> t_;
+  std::vector<float> tried_;  // when each cell was last a goal given up or reached
 };
 
 }  // namespace joh

@@ -80,6 +80,8 @@ int main(int argc, char** argv) {
     c("dodges", [&] { return static_cast<double>(brain->blackboard().dodges); });
     c("stuck_events", [&] { return static_cast<double>(brain->blackboard().stuck_events); });
     c("turns_held", [&] { return static_cast<double>(brain->blackboard().turns_held); });
+    c("look_backs", [&per] { return static_cast<double>(per.look_backs); });
+    c("patrol_goals", [&] { return static_cast<double>(brain->blackboard().patrol_goals); });
     c("vision_ok", [&per] { return per.vision_ok() ? 1.0 : 0.0; });
     c("vision_msgs", [&per] { return static_cast<double>(per.free_space_msgs + per.litter_msgs + per.flo_msgs); });
     c("flo_visible_msgs", [&per] { return static_cast<double>(per.flo_visible_msgs); });

@@ -216,7 +216,8 @@ void Perception::update(double now_s) {
   }
   if (dump_active_ && now_s - dump_t_ > cfg_.dump_timeout_s && reports_.empty()) dump_active_ = false;
   for (auto& p : piles_)
-    if (!p.done && now_s - p.placed_t > cfg_.pile_expire_s) p.done = true, ++piles_abandoned;
+    if (!p.done && now_s - p.placed_t > (p.look_back ? cfg_.look_back_expire_s : cfg_.pile_expire_s))
+      p.done = true, piles_abandoned += !p.look_back;
   targets_.erase(std::remove_if(targets_.begin(), targets_.end(),
                                 [&](const LitterTarget& t) {
                                   const double age = now_s - t.last_seen;
@@ -315,8 +316,15 @@ void Perception::pile_finished(int id, bool vacuumed) {
   for (auto& p : piles_)
     if (p.id == id && !p.done) {
       p.done = true;
-      vacuumed ? ++piles_claimed : ++piles_abandoned;
+      if (!p.look_back) vacuumed ? ++piles_claimed : ++piles_abandoned;
     }
+}
+
+void Perception::look_back_at(const Point& p) {
+  for (const auto& e : piles_)
+    if (e.look_back && distance(e.p, p) < cfg_.look_back_m && now_ - e.placed_t < cfg_.look_back_every_s) return;
+  piles_.push_back({next_pile_++, p, now_, now_, false, true});
+  ++look_backs;
 }
 
 std::vector<PileEstimate> Perception::take_new_piles() {

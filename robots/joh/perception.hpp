@@ -39,6 +39,7 @@ struct PileEstimate {
   double announced_t = 0;  // the report's time (Flo's clock = the sim's), s
   double placed_t = 0;     // when Joh placed it, s
   bool done = false;
+  bool look_back = false;  // not Flo's report: where Joh has just vacuumed a pile, to look at again
 };
 
 struct PendingReport {
@@ -70,6 +71,7 @@ class Perception {
 
   // Where the camera has seen free floor lately (Wander heads for floor not seen lately).
   const LookMap& look_map() const { return look_; }
+  LookMap& look_map() { return look_; }  // Wander's patrol marks its goals tried
   // Obstacle points from free space, in the current body frame, fresh ones only.
   std::vector<Point> obstacles_body() const;
   // The litter target to servo on (near a pending pile if there is one), or nullopt.
@@ -92,11 +94,15 @@ class Perception {
   PileEstimate* pile();                // the oldest pending estimate
   const std::vector<PileEstimate>& piles() const { return piles_; }
   void pile_finished(int id, bool vacuumed);
+  // A pile just driven over (its target seen in `hits` frames): one pass of the nozzle
+  // misses what lay beside its track, so look at the place again from where the camera
+  // sees it (GoToPile, SearchPile), unless it was looked back at lately.
+  void look_back_at(const Point& p);
 
   // Counters (health, report).
   int64_t dumps_announced = 0, piles_announced = 0, piles_placed = 0, piles_unplaced = 0, piles_claimed = 0,
           piles_abandoned = 0, litter_msgs = 0, free_space_msgs = 0, flo_msgs = 0, flo_visible_msgs = 0, flo_rejected_msgs = 0,
-          stale_results = 0;
+          stale_results = 0, look_backs = 0;
   // New pile estimates since the last call (for publication).
   std::vector<PileEstimate> take_new_piles();
 

@@ -247,6 +247,66 @@ TEST(LookMap, FloorAlongAHeadingIsStaleUntilSeenAgain) {
   EXPECT_NEAR(m.stale_along(joh, 0.0, 0.5, 2.5, 0.5, 200.0, 120.0), fresh, 1e-9);     // long ago: stale again
 }
 
+TEST(LookMap, ThePatrolGoesToTheFloorSeenLongestAgoThatItCanSee) {
+  LookMap m(0.25, 20.0);
+  const Point joh{0.0, 0.0};
+  EXPECT_FALSE(m.oldest_seen(joh, 100.0, 120.0, 20.0, 600.0));  // nothing seen yet: no goal
+  // Floor seen at 0 s 4 m east, at 50 s 1 m north; never seen (the inside of a desk) west.
+  m.seen({4.1, 0.1}, 0.0);
+  m.seen({0.1, 1.1}, 50.0);
+  // At 200 s: east is 200 s old but 4 m off (200 - 80), north 150 s old and 1 m off (150 - 20).
+  auto g = m.oldest_seen(joh, 200.0, 120.0, 20.0, 600.0);
+  ASSERT_TRUE(g);
+  EXPECT_NEAR(g->x, 0.125, 1e-9);
+  EXPECT_NEAR(g->y, 1.125, 1e-9);
+  // With 5 s per metre the older one wins though farther (200 - 20 against 150 - 5).
+  g = m.oldest_seen(joh, 200.0, 120.0, 5.0, 600.0);
+  ASSERT_TRUE(g);
+  EXPECT_NEAR(g->x, 4.125, 1e-9);
+  // Seen within min_age: not a goal (at 100 s both are younger than 120 s).
+  EXPECT_FALSE(m.oldest_seen(joh, 100.0, 120.0, 5.0, 600.0));
+  // Tried (reached or given up): not a goal for min_age either.
+  m.tried({4.1, 0.1}, 0.75, 200.0);
+  g = m.oldest_seen(joh, 210.0, 120.0, 5.0, 600.0);
+  ASSERT_TRUE(g);
+  EXPECT_NEAR(g->y, 1.125, 1e-9);  // north, east tried
+  m.tried({0.1, 1.1}, 0.75, 210.0);
+  EXPECT_FALSE(m.oldest_seen(joh, 300.0, 120.0, 5.0, 600.0));  // both tried within 120 s
+  EXPECT_TRUE(m.oldest_seen(joh, 331.0, 120.0, 5.0, 600.0));   // then east again
+  // Ages are capped: a cell 10 m off seen at 0 s does not beat one 1 m off seen at 300 s
+  // at 1000 s with a cap of 600 (600 - 200 against 600 - 20).
+  LookMap c(0.25, 20.0);
+  c.seen({10.1, 0.1}, 0.0);
+  c.seen({0.1, 1.1}, 300.0);
+  g = c.oldest_seen(joh, 1000.0, 120.0, 20.0, 600.0);
+  ASSERT_TRUE(g);
+  EXPECT_NEAR(g->y, 1.125, 1e-9);
+}
+
+TEST(Perception, APileJustVacuumedIsLookedBackAtOnce) {
+  const JohConfig c = config();
+  Perception per(c);
+  per.on_odometry(1'000'000, {0, 0, 0});
+  per.update(10.0);
+  ASSERT_EQ(per.pile(), nullptr);
+  per.look_back_at({1.0, 0.0});
+  ASSERT_NE(per.pile(), nullptr);
+  EXPECT_TRUE(per.pile()->look_back);
+  EXPECT_EQ(per.look_backs, 1);
+  EXPECT_TRUE(per.take_new_piles().empty());  // not Flo's pile: not published as one seen made
+  per.look_back_at({1.3, 0.2});               // the same place again soon: no second look
+  EXPECT_EQ(per.look_backs, 1);
+  per.pile_finished(per.pile()->id, true);
+  EXPECT_EQ(per.pile(), nullptr);
+  EXPECT_EQ(per.piles_claimed, 0);  // Flo's piles only
+  per.update(10.0 + c.look_back_every_s + 1);
+  per.look_back_at({1.3, 0.2});  // later: again
+  EXPECT_EQ(per.look_backs, 2);
+  per.update(10.0 + c.look_back_every_s + 2 + c.look_back_expire_s);
+  EXPECT_EQ(per.pile(), nullptr);  // not done in time: dropped
+  EXPECT_EQ(per.piles_abandoned, 0);
+}
+
 TEST(Perception, FreeFloorInViewIsLookedAt) {
   const JohConfig c = config();
   Perception per(c);
