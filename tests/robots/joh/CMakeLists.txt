@@ -14,6 +14,21 @@ set_tests_properties(joh_stack_lockstep PROPERTIES LABELS integration TIMEOUT 90
   ENVIRONMENT "CLEANING_BUILD_DIR=${CMAKE_BINARY_DIR}")
 cleaning_mission_tests(joh_stack_lockstep)
 
+# The whole set (both robots) on vcan through the launcher (a kernel CAN stack: user-mode
+# Linux, one CPU, where this kernel has none), against the same run on udpmc, which the test
+# makes too in a network namespace of its own: the same world to the bit (state_hash, litter,
+# robots.joh), Joh driving and vacuuming over vcan1. Measured on the 2-core machine, otherwise
+# idle: on vcan the set makes a sim second in 1.6-1.7 wall s (60 sim s in 95 wall s, 150 in
+# 239, 180 in 298), on udpmc in 0.16-0.19 (180 in 29); with user-mode Linux's start and stop
+# and the reading of the logs the whole test took 354 s for these 180 sim s (297 s for 150).
+add_test(NAME joh_stack.vcan
+  COMMAND ${CMAKE_SOURCE_DIR}/.venv/bin/python -m pytest -q -s -p no:cacheprovider
+          ${CMAKE_CURRENT_SOURCE_DIR}/test_joh_vcan.py
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+set_tests_properties(joh_stack.vcan PROPERTIES LABELS vcan TIMEOUT 1080
+  ENVIRONMENT "CLEANING_BUILD_DIR=${CMAKE_BINARY_DIR};JOH_VCAN_DURATION=180;PYTHONDONTWRITEBYTECODE=1")
+cleaning_mission_tests(joh_stack.vcan)
+
 # report.json's robots.joh figures (scripts/lib/joh_report.py) on a run.lcmlog written by
 # hand, each figure against the number it must be.
 add_test(NAME joh_report
