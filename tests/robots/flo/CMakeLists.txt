@@ -21,7 +21,7 @@ set_tests_properties(flo_stack.udpmc PROPERTIES LABELS integration TIMEOUT 400
 add_test(NAME flo_stack.vcan
   COMMAND ${flo_py} ${CMAKE_CURRENT_SOURCE_DIR}/test_flo_stack.py
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
-set_tests_properties(flo_stack.vcan PROPERTIES LABELS vcan TIMEOUT 1200
+set_tests_properties(flo_stack.vcan PROPERTIES LABELS vcan TIMEOUT 1200 RESOURCE_LOCK user_mode_linux
   ENVIRONMENT "CLEANING_BUILD_DIR=${CMAKE_BINARY_DIR};FLO_CAN=vcan;FLO_DURATION=600;PYTHONDONTWRITEBYTECODE=1")
 add_test(NAME flo_faults.stuck_whisker
   COMMAND ${CMAKE_SOURCE_DIR}/scripts/netns-run ${flo_py}

@@ -25,7 +25,10 @@ add_test(NAME joh_stack.vcan
   COMMAND ${CMAKE_SOURCE_DIR}/.venv/bin/python -m pytest -q -s -p no:cacheprovider
           ${CMAKE_CURRENT_SOURCE_DIR}/test_joh_vcan.py
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
-set_tests_properties(joh_stack.vcan PROPERTIES LABELS vcan TIMEOUT 1080
+# One user-mode Linux at a time (each has one CPU, the machine two, and other tests run
+# beside them; under heavy load this run went past 5 wall s per sim s and hit its 780 s
+# subprocess timeout): flo_stack.vcan takes the same lock.
+set_tests_properties(joh_stack.vcan PROPERTIES LABELS vcan TIMEOUT 1080 RESOURCE_LOCK user_mode_linux
   ENVIRONMENT "CLEANING_BUILD_DIR=${CMAKE_BINARY_DIR};JOH_VCAN_DURATION=180;PYTHONDONTWRITEBYTECODE=1")
 cleaning_mission_tests(joh_stack.vcan)
 
