@@ -21,6 +21,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(HERE)))
 sys.path.insert(0, os.path.join(ROOT, "tests/integration"))
 import lcmlog  # noqa: E402
+from proctree import children  # noqa: E402
 
 BUILD = os.environ.get("CLEANING_BUILD_DIR", os.path.join(ROOT, "build"))
 
@@ -129,19 +130,6 @@ def test_lossy_radio_gets_the_announcements_through(tmp_path):
     kinds = [k for _, _, k in sent]
     assert jh["dumps_announced"] == kinds.count("dump_start")
     assert jh["piles_announced"] == kinds.count("pile")
-
-
-def children(pid):
-    out = []
-    for d in os.listdir("/proc"):
-        if d.isdigit():
-            try:
-                with open(f"/proc/{d}/stat") as f:
-                    if int(f.read().rsplit(")", 1)[1].split()[1]) == pid:
-                        out.append(int(d))
-            except (OSError, ValueError, IndexError):
-                pass
-    return out
 
 
 class SimClock:

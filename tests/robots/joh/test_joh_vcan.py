@@ -21,6 +21,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(HERE)))
 sys.path.insert(0, os.path.join(ROOT, "tests/integration"))
 import lcmlog  # noqa: E402
+from proctree import descendants, stat  # noqa: E402
 
 BUILD = os.environ.get("CLEANING_BUILD_DIR", os.path.join(ROOT, "build"))
 DURATION = float(os.environ.get("JOH_VCAN_DURATION", "180"))
@@ -32,49 +33,24 @@ def launch_cmd(out, can):
             "--duration", f"{DURATION:g}", "--can", can, "--out", out, "--build-dir", BUILD, "--quiet"]
 
 
-def _stat(pid):
-    """(parent, session) of a process, or None when it is gone."""
-    try:
-        with open(f"/proc/{pid}/stat") as f:
-            fields = f.read().rsplit(")", 1)[1].split()
-        return int(fields[1]), int(fields[3])
-    except (OSError, ValueError, IndexError):
-        return None
-
-
-def _descendants(pid):
-    kids = {}
-    for d in os.listdir("/proc"):
-        if d.isdigit():
-            s = _stat(int(d))
-            if s:
-                kids.setdefault(s[0], []).append(int(d))
-    out, todo = [], [pid]
-    while todo:
-        for c in kids.get(todo.pop(), []):
-            out.append(c)
-            todo.append(c)
-    return out
-
-
 def _stop(p):
     """Stop CMD and all it started. SIGTERM to the processes of its session (the launcher,
     scripts/vcan-run and its `timeout`, which passes the signal on to user-mode Linux, whose
     kernel has a session of its own and shuts down on it); what is left after 30 s, SIGKILL."""
-    tree = [p.pid] + _descendants(p.pid)
+    tree = [p.pid] + descendants(p.pid)
     for pid in tree:
-        s = _stat(pid)
+        s = stat(pid)
         if s and s[1] == p.pid:
             try:
                 os.kill(pid, signal.SIGTERM)
             except ProcessLookupError:
                 pass
     deadline = time.monotonic() + 30
-    while time.monotonic() < deadline and any(_stat(pid) for pid in tree[1:]):
+    while time.monotonic() < deadline and any(stat(pid) for pid in tree[1:]):
         p.poll()
         time.sleep(0.5)
-    for pid in tree + _descendants(p.pid):
-        if _stat(pid):
+    for pid in tree + descendants(p.pid):
+        if stat(pid):
             try:
                 os.kill(pid, signal.SIGKILL)
             except ProcessLookupError:
