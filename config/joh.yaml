@@ -61,6 +61,9 @@ look:                             # Wander looks where the floor was not seen la
     timeout_s: 60.0               # a goal not seen again by then is given up
     reach_m: 0.8                  # nearer than this: reached
     tried_m: 0.75                 # a goal reached or given up keeps the cells this near from being goals for stale_s
+    clear_m: 0.0                  # goals this far from where the floor was seen to end (0: anywhere). With the patrol on
+                                  # and 1.0, team seeds 1-6 vacuumed 0.3175/0.3025/0.43/0.2675/0.3975/0.48 (mean 0.366,
+                                  # off 0.474): driving to them through the furniture, Joh bumped 18-45 times (7-18 off)
 litter:
   merge_m: 0.35
   min_strength: 0.25
@@ -105,6 +108,7 @@ flo:
   track_resend_s: 3.0
 pile:
   view_m: 1.4
+  back_off_m_s: 0.12              # nearer than the camera's blind zone: GoToPile backs off this fast to see it
   facing_rad: 0.35
   search_s: 10.0
   expire_s: 180.0

@@ -116,7 +116,8 @@ class WanderCm final : public abba::CompetenceModule {
     if (done) map.tried(goal_, c.patrol_tried_m, now), have_goal_ = false, ++bb_.patrol_goals;
     if (!have_goal_ && now >= next_goal_) {
       next_goal_ = now + c.look_replan_s;
-      if (const auto g = map.oldest_seen({pose.x, pose.y}, now, c.look_stale_s, c.patrol_per_m, c.patrol_max_age_s))
+      if (const auto g = map.oldest_seen({pose.x, pose.y}, now, c.look_stale_s, c.patrol_per_m, c.patrol_max_age_s,
+                                            c.patrol_clear_m))
         goal_ = *g, goal_t_ = now, have_goal_ = true;
     }
     return have_goal_;
@@ -365,7 +366,7 @@ class GoToPileCm final : public abba::CompetenceModule {
       bb_.cmd.w = std::clamp(1.5 * e, -c.max_turn, c.max_turn);
       // Too near for the camera (it sees the floor from blind_zone_m): facing it, back off.
       if (d < c.blind_zone_m && std::abs(e) < 0.3 && clearance(sonar_points(bb_.s.sonar), M_PI, c.half_width) > 0.3)
-        bb_.cmd.v = -0.12;
+        bb_.cmd.v = -c.pile_back_off_speed;
     }
     return CmStatus::Running;
   }

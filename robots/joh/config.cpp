@@ -47,6 +47,7 @@ JohConfig JohConfig::load(pal::Params& p) {
   c.patrol_timeout_s = p.get<double>("look.patrol.timeout_s", c.patrol_timeout_s);
   c.patrol_reach_m = p.get<double>("look.patrol.reach_m", c.patrol_reach_m);
   c.patrol_tried_m = p.get<double>("look.patrol.tried_m", c.patrol_tried_m);
+  c.patrol_clear_m = p.get<double>("look.patrol.clear_m", c.patrol_clear_m);
   c.pid.kp = p.get<double>("vacuum.pid.kp", c.pid.kp);
   c.pid.ki = p.get<double>("vacuum.pid.ki", c.pid.ki);
   c.pid.kd = p.get<double>("vacuum.pid.kd", c.pid.kd);
@@ -91,6 +92,7 @@ JohConfig JohConfig::load(pal::Params& p) {
   c.track_near_m = p.get<double>("flo.track_near_m", c.track_near_m);
   c.track_resend_s = p.get<double>("flo.track_resend_s", c.track_resend_s);
   c.pile_view_m = p.get<double>("pile.view_m", c.pile_view_m);
+  c.pile_back_off_speed = p.get<double>("pile.back_off_m_s", c.pile_back_off_speed);
   c.look_back_hits = p.get<int>("pile.look_back.hits", c.look_back_hits);
   c.look_back_m = p.get<double>("pile.look_back.near_m", c.look_back_m);
   c.look_back_every_s = p.get<double>("pile.look_back.every_s", c.look_back_every_s);
@@ -102,7 +104,8 @@ JohConfig JohConfig::load(pal::Params& p) {
   c.radio.retry_s = p.get<double>("radio.retry_s", c.radio.retry_s);
   c.radio.max_tries = p.get<int>("radio.max_tries", c.radio.max_tries);
   for (const char* k : {"steer.speed_m_s", "steer.half_width_m", "vacuum.speed_m_s", "litter.merge_m", "radio.retry_s",
-                        "vision.stale_s", "bump.hold_s", "look.cell_m", "look.extent_m", "look.replan_s", "bump.turn_s"})
+                        "vision.stale_s", "bump.hold_s", "look.cell_m", "look.extent_m", "look.replan_s", "bump.turn_s",
+                        "pile.back_off_m_s"})
     if (p.has(k)) positive(p, k, p.get<double>(k, 1.0));
   return c;
 }

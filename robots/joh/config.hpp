@@ -51,6 +51,7 @@ struct JohConfig {
   double patrol_max_age_s = 600.0;  // ages are capped at this
   double patrol_timeout_s = 60.0;   // a goal not seen again by then is given up
   double patrol_reach_m = 0.8;      // nearer than this: reached
+  double patrol_clear_m = 0.0;      // goals at least this far from where the floor was seen to end (0: anywhere)
   double patrol_tried_m = 0.75;     // a goal reached or given up keeps the cells this near from being goals
   // Vacuum servo (interest operator target, PID on bearing).
   PidGains pid;
@@ -94,6 +95,7 @@ struct JohConfig {
   double track_near_m = 1.0;        // closer to Flo than this: back away while tracking
   // Piles.
   double pile_view_m = 1.4;         // GoToPile stops this far short, facing the pile
+  double pile_back_off_speed = 0.12;  // m/s: too near a pile for the camera, GoToPile backs off this fast
   int look_back_hits = 3;           // a target seen in this many frames is a pile: look back at it once vacuumed (0: never)
   double look_back_m = 0.6;         // ...unless looked back at within this...
   double look_back_every_s = 60.0;  // ...this recently

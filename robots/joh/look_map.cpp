@@ -8,7 +8,7 @@ namespace joh {
 LookMap::LookMap(double cell_m, double half_extent_m)
     : cell_(cell_m), half_(half_extent_m), n_(static_cast<int>(std::ceil(2 * half_extent_m / cell_m))),
       t_(static_cast<std::size_t>(n_) * static_cast<std::size_t>(n_), static_cast<float>(kNever)),
-      tried_(t_.size(), static_cast<float>(kNever)) {}
+      tried_(t_.size(), static_cast<float>(kNever)), blocked_(t_.size(), static_cast<float>(kNever)) {}
 
 int LookMap::index(const Point& p) const {
   const int i = static_cast<int>(std::floor((p.x + half_) / cell_)), j = static_cast<int>(std::floor((p.y + half_) / cell_));
@@ -18,6 +18,20 @@ int LookMap::index(const Point& p) const {
 
 void LookMap::seen(const Point& p, double t) {
   if (const int k = index(p); k >= 0) t_[static_cast<std::size_t>(k)] = static_cast<float>(t);
+}
+
+void LookMap::blocked(const Point& p, double t) {
+  if (const int k = index(p); k >= 0) blocked_[static_cast<std::size_t>(k)] = static_cast<float>(t);
+}
+
+bool LookMap::near_blocked(int i, int j, int r) const {
+  for (int b = std::max(0, j - r); b <= std::min(n_ - 1, j + r); ++b)
+    for (int a = std::max(0, i - r); a <= std::min(n_ - 1, i + r); ++a) {
+      if ((a - i) * (a - i) + (b - j) * (b - j) > r * r) continue;
+      const auto k = static_cast<std::size_t>(b * n_ + a);
+      if (blocked_[k] > kNever && blocked_[k] >= t_[k]) return true;
+    }
+  return false;
 }
 
 double LookMap::last_seen(const Point& p) const {
@@ -48,7 +62,8 @@ double LookMap::stale_along(const Pose& pose, double phi, double near, double fa
 }
 
 std::optional<Point> LookMap::oldest_seen(const Point& from, double now, double min_age_s, double per_m,
-                                          double max_age_s) const {
+                                          double max_age_s, double clear_m) const {
+  const int r = static_cast<int>(std::ceil(clear_m / cell_ - 0.5));
   std::optional<Point> best;
   double best_score = -1e18;
   for (int j = 0; j < n_; ++j)
@@ -57,7 +72,7 @@ std::optional<Point> LookMap::oldest_seen(const Point& from, double now, double 
       if (t_[k] <= kNever || now - t_[k] < min_age_s || now - tried_[k] < min_age_s) continue;
       const Point c{(i + 0.5) * cell_ - half_, (j + 0.5) * cell_ - half_};
       const double score = std::min(now - t_[k], max_age_s) - per_m * distance(c, from);
-      if (score > best_score) best_score = score, best = c;
+      if (score > best_score && !(r > 0 && near_blocked(i, j, r))) best_score = score, best = c;
     }
   return best;
 }

@@ -19,6 +19,9 @@ class LookMap {
 
   // A point of free floor in view at time t (odometry frame).
   void seen(const Point& p, double t);
+  // The point where the free floor in view ends (a wall, a leg, a person) at time t. A cell
+  // seen free again later (the person walked on) is no longer taken for one.
+  void blocked(const Point& p, double t);
   // When the cell of p was last seen; a large negative number if never or outside.
   double last_seen(const Point& p) const;
   // How much floor (m^2) that has not been seen since now - stale_s lies in the corridor of
@@ -29,9 +32,11 @@ class LookMap {
   // The patrol's next goal (Wander): of the cells once seen as free floor (floor Joh can
   // reach and see, not the inside of the desk island, which the camera never sees) and not
   // tried lately, the one longest unseen, its age capped at max_age_s, less per_m seconds
-  // for each metre from `from`; only cells unseen for min_age_s count. Its centre, or none.
+  // for each metre from `from`; only cells unseen for min_age_s count, and none within
+  // clear_m of where the floor was last seen to end (0: any), so that the goals keep off the
+  // walls, where Flo sweeps. Its centre, or none.
   std::optional<Point> oldest_seen(const Point& from, double now, double min_age_s, double per_m,
-                                   double max_age_s) const;
+                                   double max_age_s, double clear_m = 0.0) const;
   // A goal that was reached, or not in time: the cells within radius of p are not goals
   // again until min_age_s after now.
   void tried(const Point& p, double radius, double now);
@@ -40,10 +45,12 @@ class LookMap {
 
  private:
   int index(const Point& p) const;  // -1 outside
+  bool near_blocked(int i, int j, int r) const;
   double cell_, half_;
   int n_;
   std::vector<float> t_;
   std::vector<float> tried_;  // when each cell was last a goal given up or reached
+  std::vector<float> blocked_;  // when the free floor was last seen to end in each cell
 };
 
 }  // namespace joh

@@ -48,6 +48,7 @@ void Perception::on_free_space(const cleaning::free_space_t& m, double now_s) {
                                       [&](const LitterTarget& t) { return distance(t.p, p) < cfg_.litter_merge_m; });
       if (litter) continue;
       obstacles_.emplace_back(ft, p);
+      if (f->norm() <= cfg_.look_range_m) look_.blocked(p, ft);
       break;
     }
   }

@@ -283,6 +283,28 @@ TEST(LookMap, ThePatrolGoesToTheFloorSeenLongestAgoThatItCanSee) {
   EXPECT_NEAR(g->y, 1.125, 1e-9);
 }
 
+TEST(LookMap, ThePatrolKeepsItsGoalsOffWhereTheFloorEnds) {
+  LookMap m(0.25, 20.0);
+  const Point joh{0.0, 0.0};
+  // Two patches of floor seen at 0 s: by a wall 2 m north (the floor ends 0.5 m beyond it)
+  // and in the open 3 m east.
+  m.seen({0.1, 2.1}, 0.0);
+  m.blocked({0.1, 2.6}, 0.0);
+  m.seen({3.1, 0.1}, 0.0);
+  // Without clearance the nearer one by the wall is the goal; with 1 m, the open one.
+  auto g = m.oldest_seen(joh, 200.0, 120.0, 20.0, 600.0);
+  ASSERT_TRUE(g);
+  EXPECT_NEAR(g->y, 2.125, 1e-9);
+  g = m.oldest_seen(joh, 200.0, 120.0, 20.0, 600.0, 1.0);
+  ASSERT_TRUE(g);
+  EXPECT_NEAR(g->x, 3.125, 1e-9);
+  // The end of the floor was a person: seen free there later, the patch by it is a goal again.
+  m.seen({0.1, 2.6}, 10.0);
+  g = m.oldest_seen(joh, 200.0, 120.0, 20.0, 600.0, 1.0);
+  ASSERT_TRUE(g);
+  EXPECT_NEAR(g->y, 2.125, 1e-9);
+}
+
 TEST(Perception, APileJustVacuumedIsLookedBackAtOnce) {
   const JohConfig c = config();
   Perception per(c);
