@@ -49,11 +49,7 @@ Track track(double d, double lat, double head_deg, int frames, double left = 0, 
   for (int f = 0; f < frames; ++f) {
     if (f > 0) w->advance(1.0 / 30);
     cv::Mat img = render(*w, joh);
-    image_t m;
-    m.utime = f * 33333, m.frame = f, m.width = static_cast<int16_t>(img.cols), m.height = static_cast<int16_t>(img.rows);
-    m.size = img.cols * img.rows;
-    m.data.assign(img.data, img.data + m.size);
-    const FrameOutput out = p.on_frame(m);
+    const FrameOutput out = p.on_frame(image_message(img, f, f * 33333));
     ++r.frames;
     if (!out.flo || !out.flo->visible) continue;
     ++r.visible;

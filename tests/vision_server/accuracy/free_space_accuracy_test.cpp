@@ -29,17 +29,6 @@ const std::vector<Pose> kPoses = {{4.0, 1.0, 90},  {2.5, 5.2, 0},   {7.0, 3.0, 1
                                   {8.6, 2.4, 90},  {1.8, 1.6, 20},  {5.5, 1.3, 0},   {6.8, 5.4, 30},  {2.2, 4.5, -60},
                                   {8.0, 6.8, 200}, {4.2, 6.0, 150}};
 
-image_t to_msg(const cv::Mat& img, int64_t frame) {
-  image_t m;
-  m.utime = frame * 33333;
-  m.frame = frame;
-  m.width = static_cast<int16_t>(img.cols);
-  m.height = static_cast<int16_t>(img.rows);
-  m.size = img.cols * img.rows;
-  m.data.assign(img.data, img.data + m.size);
-  return m;
-}
-
 // The server's free-space grid for one frame.
 cv::Mat1b server_free(const FreeSpaceCalibration& cal, double min_texture, const image_t& img) {
   PipelineConfig cfg;
@@ -59,7 +48,7 @@ TEST(FreeSpaceAccuracy, LabViewsBeforeAndAfterCalibration) {
   for (const Pose& p : kPoses) {
     auto w = lab_world("lab", p.x, p.y, p.deg, 1997);
     const int joh = w->robotIndex("joh");
-    const image_t img = to_msg(render(*w, joh), 1);
+    const image_t img = image_message(render(*w, joh), 1, 33333);
     const cv::Mat1b fb = server_free(calibration(0), 0, img), fa = server_free(calibration(4), 0, img),
                     fs = server_free(calibration(4), 3.0, img);
     const CarpetGrid grid(calibration(4).grid, img.width, img.height);
