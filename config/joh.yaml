@@ -118,6 +118,7 @@ pile:
     near_m: 0.6                   # not again within this...
     every_s: 60.0                 # ...this recently
     expire_s: 40.0                # not done by then: dropped
+    view_m: 1.35                  # looked at from this far (a 45-particle pile is found in 0/12 views at 0.95 m, 12/12 at 1.35 m)
 radio:                            # acknowledge and retry (robots/base/reliable_radio.hpp)
   retry_s: 0.5
   max_tries: 20

@@ -365,8 +365,14 @@ class GoToPileCm final : public abba::CompetenceModule {
       bb_.cmd.v = 0;
       bb_.cmd.w = std::clamp(1.5 * e, -c.max_turn, c.max_turn);
       // Too near for the camera (it sees the floor from blind_zone_m): facing it, back off.
-      if (d < c.blind_zone_m && std::abs(e) < 0.3 && clearance(sonar_points(bb_.s.sonar), M_PI, c.half_width) > 0.3)
-        bb_.cmd.v = -c.pile_back_off_speed;
+      // A look back backs off on to look_back_view_m: just beyond the blind zone the view's
+      // lower edge cuts the pile (LitterAccuracy.FloSizedPilesNearTheBlindZone: a 45-particle
+      // pile found in 0 of 12 views at 0.95 m, 6 at 1.05 m, 12 at 1.35 m), and Joh stood at
+      // 1 m for half a minute not seeing the pile it had come back to look at.
+      if (p->look_back && d < c.blind_zone_m) p->backing = true;
+      const bool rear_clear = clearance(sonar_points(bb_.s.sonar), M_PI, c.half_width) > 0.3;
+      if (p->backing && (d >= c.look_back_view_m || !rear_clear)) p->backing = false;
+      if ((d < c.blind_zone_m || p->backing) && std::abs(e) < 0.3 && rear_clear) bb_.cmd.v = -c.pile_back_off_speed;
     }
     return CmStatus::Running;
   }
@@ -397,6 +403,10 @@ class SearchPileCm final : public abba::CompetenceModule {
       bb_.cmd.w = std::clamp(1.5 * e, -0.5, 0.5);
     } else if (dt < c.pile_search_s * 0.5) {
       bb_.cmd.w = 0.35 * std::sin((dt - 3.0) * 1.2);  // sweep the view across it
+    } else if (p->look_back) {
+      // Looked at and nothing left in view: a blind pass would only repeat the pass just made.
+      bb_.per.pile_finished(p->id, false);
+      return CmStatus::Finished;
     } else {
       // A blind pass over the estimate.
       if (b.x < -c.vacuum_pass_m) {
@@ -457,8 +467,9 @@ void register_joh_types(abba::Registry& r, Blackboard& bb) {
     if (!p) return 0.0;
     const Point q = to_local(b->per.pose(), p->p);
     const double d = std::hypot(q.x, q.y), e = std::abs(std::atan2(q.y, q.x));
-    // Where the camera sees it (a look back starts on top of it: GoToPile backs off first).
-    if (p->look_back && d < b->cfg.blind_zone_m) return 0.0;
+    // Where the camera sees it (a look back starts on top of it: GoToPile backs off first,
+    // to look_back_view_m).
+    if (p->look_back && (d < b->cfg.blind_zone_m || p->backing)) return 0.0;
     return d <= b->cfg.pile_view_m + 0.1 && (e < b->cfg.pile_facing_rad || d < 0.45) ? 1.0 : 0.0;
   });
   auto cm = [&r](const std::string& type, std::function<std::unique_ptr<abba::CompetenceModule>()> make) {

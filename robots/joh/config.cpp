@@ -97,6 +97,7 @@ JohConfig JohConfig::load(pal::Params& p) {
   c.look_back_m = p.get<double>("pile.look_back.near_m", c.look_back_m);
   c.look_back_every_s = p.get<double>("pile.look_back.every_s", c.look_back_every_s);
   c.look_back_expire_s = p.get<double>("pile.look_back.expire_s", c.look_back_expire_s);
+  c.look_back_view_m = p.get<double>("pile.look_back.view_m", c.look_back_view_m);
   c.pile_facing_rad = p.get<double>("pile.facing_rad", c.pile_facing_rad);
   c.pile_search_s = p.get<double>("pile.search_s", c.pile_search_s);
   c.pile_expire_s = p.get<double>("pile.expire_s", c.pile_expire_s);
@@ -105,7 +106,7 @@ JohConfig JohConfig::load(pal::Params& p) {
   c.radio.max_tries = p.get<int>("radio.max_tries", c.radio.max_tries);
   for (const char* k : {"steer.speed_m_s", "steer.half_width_m", "vacuum.speed_m_s", "litter.merge_m", "radio.retry_s",
                         "vision.stale_s", "bump.hold_s", "look.cell_m", "look.extent_m", "look.replan_s", "bump.turn_s",
-                        "pile.back_off_m_s"})
+                        "pile.back_off_m_s", "pile.look_back.view_m"})
     if (p.has(k)) positive(p, k, p.get<double>(k, 1.0));
   return c;
 }

@@ -100,6 +100,7 @@ struct JohConfig {
   double look_back_m = 0.6;         // ...unless looked back at within this...
   double look_back_every_s = 60.0;  // ...this recently
   double look_back_expire_s = 40.0; // a look back not done by then is dropped
+  double look_back_view_m = 1.35;   // a look back is searched from this far: nearer, the pile is cut by the view's edge
   double pile_facing_rad = 0.35;
   double pile_search_s = 10.0;      // at the pile: look, then sweep; then a blind pass
   double pile_expire_s = 180.0;

@@ -40,6 +40,7 @@ struct PileEstimate {
   double placed_t = 0;     // when Joh placed it, s
   bool done = false;
   bool look_back = false;  // not Flo's report: where Joh has just vacuumed a pile, to look at again
+  bool backing = false;    // a look back: GoToPile is backing off to look_back_view_m (not AtPile meanwhile)
 };
 
 struct PendingReport {

@@ -589,4 +589,30 @@ TEST_F(JohNetwork, VacuumServoesOnLitterThenTrackFloDuringADump) {
   EXPECT_EQ(run(450), "GoToPile");
 }
 
+TEST_F(JohNetwork, ALookBackIsLookedAtFromWhereTheCameraFindsAPile) {
+  vision(s_.utime);
+  run(20);
+  auto& per = brain_.perception();
+  per.look_back_at({0.5, 0.0});  // just driven over, ahead of Joh
+  EXPECT_EQ(run(10), "GoToPile");
+  EXPECT_LT(cmd_.v, 0.0);        // inside the blind zone: backing off
+  // Out of the blind zone at 1.0 m, where the view's edge still cuts the pile: on backing off.
+  s_.odo = {-0.5, 0.0, 0.0};
+  vision(s_.utime);
+  EXPECT_EQ(run(10), "GoToPile");
+  EXPECT_LT(cmd_.v, 0.0);
+  s_.odo = {-0.5 - (cfg_.look_back_view_m - 1.0) - 0.01, 0.0, 0.0};
+  vision(s_.utime);
+  EXPECT_EQ(run(10), "SearchPile");
+  // Looked at (turn, sweep) and nothing seen: done, with no blind pass over it again.
+  double search_v_max = 0.0;
+  for (int k = 0; k < 70; ++k) {
+    if (k % 10 == 0) vision(s_.utime);
+    if (run(10) == "SearchPile") search_v_max = std::max(search_v_max, cmd_.v);
+  }
+  EXPECT_EQ(per.pile(), nullptr);
+  EXPECT_EQ(brain_.active(), "Wander");
+  EXPECT_LE(search_v_max, 0.0);
+}
+
 }  // namespace

@@ -4,6 +4,7 @@
 // recall, a candidate matching a pile when its floor position is within 0.25 m of it.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 
@@ -82,16 +83,23 @@ TEST(LitterAccuracy, PilesFoundAgainstTruePilesInView) {
 namespace cleaning::vision::simscene {
 namespace {
 
-constexpr double kRanges[] = {1.2, 1.6, 2.0, 2.4, 2.8};
+using Ranges = std::array<double, 5>;
+constexpr Ranges kRanges = {1.2, 1.6, 2.0, 2.4, 2.8};
+// Where a look back stands (robots/joh pile.look_back.view_m): the camera's blind zone ends
+// at 0.95 m, but a pile whose near half lies in it is cut by the image's bottom edge.
+constexpr Ranges kNearRanges = {0.95, 1.05, 1.15, 1.25, 1.35};
 
-// Piles found (a candidate within 0.25 m) of 12 views at each of kRanges: 0.3 rad left,
-// ahead and right, from four places and headings; and the candidates that were no pile.
+// Piles found (a candidate within 0.25 m) of 12 views at each range: 0.3 rad left, ahead
+// and right, from four places and headings; and the candidates that were no pile.
 struct ByRange {
+  Ranges range{};
   int found[5] = {}, views[5] = {}, other = 0;
 };
 
-ByRange recall_by_range(const PipelineConfig& cfg, const FreeSpaceCalibration& cal, int particles) {
+ByRange recall_by_range(const PipelineConfig& cfg, const FreeSpaceCalibration& cal, int particles,
+                        const Ranges& ranges = kRanges) {
   ByRange out;
+  out.range = ranges;
   const double bearings[] = {-0.3, 0.0, 0.3};
   for (int i = 0; i < 5; ++i)
     for (double b : bearings)
@@ -100,7 +108,7 @@ ByRange recall_by_range(const PipelineConfig& cfg, const FreeSpaceCalibration& c
         s.seed = 100 + static_cast<uint64_t>(k);
         s.room_w = 8, s.room_h = 8;
         s.joh_x = 3.55 + 0.3 * k, s.joh_y = 1.2, s.joh_heading_deg = 90 + 57.29578 * b + 3.0 * k;
-        const double th = s.joh_heading_deg / 57.29578 - b, r = kRanges[i];
+        const double th = s.joh_heading_deg / 57.29578 - b, r = ranges[static_cast<std::size_t>(i)];
         // Spread as the sim's brush leaves a pile of this many particles.
         s.piles = {{s.joh_x + r * std::cos(th), s.joh_y + r * std::sin(th), particles, 0.06 * std::sqrt(particles / 50.0)}};
         auto w = make_world(s);
@@ -128,7 +136,7 @@ ByRange recall_by_range(const PipelineConfig& cfg, const FreeSpaceCalibration& c
 
 void print(const char* what, int particles, const ByRange& r) {
   std::printf("%s, pile of %d particles:", what, particles);
-  for (int i = 0; i < 5; ++i) std::printf("  %.1f m %d/%d", kRanges[i], r.found[i], r.views[i]);
+  for (int i = 0; i < 5; ++i) std::printf("  %.2f m %d/%d", r.range[static_cast<std::size_t>(i)], r.found[i], r.views[i]);
   std::printf("  (%d candidates no pile)\n", r.other);
 }
 
@@ -157,6 +165,18 @@ TEST(LitterAccuracy, FloSizedPilesByRange) {
   EXPECT_GE(large.found[3], 5);
   EXPECT_EQ(small.other + large.other, 0);
   EXPECT_LE(before.found[3], 1) << "the horizon no longer hides far piles: this test shows nothing";
+}
+
+// The same piles just beyond the blind zone, where GoToPile stands for a look back.
+TEST(LitterAccuracy, FloSizedPilesNearTheBlindZone) {
+  pal::Params params = pal::Params::load(std::string(CLEANING_SOURCE_DIR) + "/config/vision_server.yaml");
+  const PipelineConfig cfg = PipelineConfig::from_params(params);
+  const FreeSpaceCalibration cal =
+      FreeSpaceCalibration::load(std::string(CLEANING_SOURCE_DIR) + "/config/vision/free_space_joh.yaml");
+  const ByRange small = recall_by_range(cfg, cal, 45, kNearRanges), large = recall_by_range(cfg, cal, 86, kNearRanges);
+  print("near the blind zone", 45, small);
+  print("near the blind zone", 86, large);
+  EXPECT_EQ(small.other + large.other, 0);
 }
 
 }  // namespace
