@@ -91,6 +91,39 @@ double MarkerFinder::half_mean(const GrayView& frame, const PlanarPose& pose, bo
   return n ? sum / n : -1;
 }
 
+// The side of Flo's body that faces the camera, from just below the marker down to a
+// quarter of its height: the grey levels' standard deviation there (-1 if out of view).
+double MarkerFinder::body_std(const GrayView& frame, const PlanarPose& pose) const {
+  const TopMarker& m = geo_.marker();
+  const auto model = m.corners();
+  const double c = std::cos(pose.heading), s = std::sin(pose.heading);
+  auto joh = [&](const Eigen::Vector2d& q) { return Eigen::Vector2d(pose.x + c * q.x() - s * q.y(), pose.y + s * q.x() + c * q.y()); };
+  // The edge whose midpoint is nearest the camera is the top of the face in view.
+  std::size_t best = 0;
+  double nearest = 1e9;
+  for (std::size_t i = 0; i < 4; ++i) {
+    const double d = (0.5 * (joh(model[i]) + joh(model[(i + 1) % 4]))).norm();
+    if (d < nearest) nearest = d, best = i;
+  }
+  const Eigen::Vector2d a = joh(model[best]), b = joh(model[(best + 1) % 4]);
+  double sum = 0, sum2 = 0;
+  int n = 0;
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 4; ++j) {
+      const Eigen::Vector2d q = a + (b - a) * ((i + 1.0) / 7.0);
+      const double z = m.height_m * (0.85 - 0.2 * j);
+      const auto p = geo_.camera().project(Eigen::Vector3d(q.x(), q.y(), z));
+      if (!p) continue;
+      const int u = static_cast<int>(std::lround(p->x())), v = static_cast<int>(std::lround(p->y()));
+      if (u < 0 || v < 0 || u >= frame.width || v >= frame.height) continue;
+      const double g = frame.at(u, v);
+      sum += g, sum2 += g * g, ++n;
+    }
+  if (n < 12) return -1;
+  const double mean = sum / n;
+  return std::sqrt(std::max(0.0, sum2 / n - mean * mean));
+}
+
 std::optional<MarkerDetection> MarkerFinder::find(const GrayView& frame, const PlanarPose& guess, double gain) const {
   std::optional<MarkerDetection> best;
   double best_cost = 1e9;
@@ -99,6 +132,9 @@ std::optional<MarkerDetection> MarkerFinder::find(const GrayView& frame, const P
     if (dist > config_.max_guess_distance_m) continue;
     const double dh = std::abs(std::remainder(d.pose.heading - guess.heading, 2 * M_PI));
     if (dh > M_PI / 4) continue;  // another corner order of the same rectangle is nearer
+    // The guess is a place in Joh's view, so as Joh turns it sweeps over the furniture: a
+    // seat there is no Flo either (a body side out of view is no evidence against it).
+    if (config_.body_max_std > 0 && body_std(frame, d.pose) > config_.body_max_std) continue;
     const double cost = dist / 0.1 + dh / 0.3 + d.size_error / 0.1;
     if (cost < best_cost) best_cost = cost, best = d;
   }
@@ -112,6 +148,8 @@ std::optional<MarkerDetection> MarkerFinder::find_anywhere(const GrayView& frame
     if (front < 0 || rear < 0) continue;
     d.front_contrast = rear - front;
     if (d.front_contrast < config_.front_contrast * gain) continue;
+    d.body_std = body_std(frame, d.pose);
+    if (config_.body_max_std > 0 && (d.body_std < 0 || d.body_std > config_.body_max_std)) continue;
     if (!best || d.size_error < best->size_error) best = d;
   }
   return best;

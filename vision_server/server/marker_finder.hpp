@@ -22,6 +22,8 @@ struct MarkerFinderConfig {
   double size_tolerance = 0.4; // relative, on the plane (the orientation comes from the guess)
   double max_guess_distance_m = 0.8;  // a guess's candidate must be this close
   double front_contrast = 4;   // grey levels: the front half must be this much darker (no guess)
+  double body_max_std = 0;     // grey levels: below the marker's near edge, Flo's body side is one flat
+                               // face; a chair seat has carpet and legs under it (0: no check)
 };
 
 struct MarkerDetection {
@@ -29,6 +31,7 @@ struct MarkerDetection {
   std::array<Eigen::Vector2d, 4> corners;  // image, in TopMarker::corners() order
   double size_error = 0;                   // relative
   double front_contrast = 0;               // rear minus front mean grey (no guess)
+  double body_std = -1;                    // grey spread on the body side below the near edge (no guess; -1: out of view)
 };
 
 class MarkerFinder {
@@ -44,6 +47,7 @@ class MarkerFinder {
 
  private:
   double half_mean(const GrayView& frame, const PlanarPose& pose, bool front) const;
+  double body_std(const GrayView& frame, const PlanarPose& pose) const;
 
   MarkerGeometry geo_;
   MarkerFinderConfig config_;

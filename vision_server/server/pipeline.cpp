@@ -79,6 +79,7 @@ PipelineConfig PipelineConfig::from_params(pal::Params& p) {
   c.flo.lost_after_frames = p.get<int>("flo.lost_after_frames", c.flo.lost_after_frames);
   c.flo.max_rms_px = p.get<double>("flo.max_rms_px", c.flo.max_rms_px);
   c.flo.finder.max_guess_distance_m = p.get<double>("flo.max_guess_distance_m", c.flo.finder.max_guess_distance_m);
+  c.flo.finder.body_max_std = p.get<double>("flo.body_max_std", c.flo.finder.body_max_std);
   c.find_flo_anywhere = p.get<bool>("flo.find_anywhere", c.find_flo_anywhere);
   TemplateNetwork check_net(std::vector<Eigen::Vector2d>(10, Eigen::Vector2d::Zero()), n);  // throws on a bad network config
   return c;

@@ -10,6 +10,7 @@
 #include <map>
 
 #include "tests/vision_server/accuracy/accuracy_common.hpp"
+#include "pal/core/params.hpp"
 #include "vision_server/server/pipeline.hpp"
 
 namespace cleaning::vision::simscene {
@@ -114,6 +115,92 @@ TEST(FloAccuracy, TrackingKeptWhileFloTurns) {
   EXPECT_GE(r.visible, 65);  // measured 74 of 90, median 0.005 m, p95 6.7 deg
   EXPECT_LT(percentile(r.pos_err, 0.5), 0.02);
   EXPECT_LT(percentile(r.head_err, 0.95), 10.0);
+}
+
+}  // namespace
+}  // namespace cleaning::vision::simscene
+
+namespace cleaning::vision::simscene {
+namespace {
+
+// The standard lab without Flo, seen from where Joh took furniture for Flo in team runs
+// (seed 3 at 517 s and 800 s: "Flo" 1.9-2.0 m ahead, tracked with 9-10 templates): with the
+// server's own configuration, how often the marker finder reports a Flo that is not there.
+struct FindAnywhere {
+  int lab_frames = 0, lab_sightings = 0;  // the lab without Flo
+  int views = 0, found = 0;               // Flo 1 to 2.4 m ahead at six headings
+};
+
+FindAnywhere find_anywhere(const PipelineConfig& cfg, const FreeSpaceCalibration& cal) {
+  auto anywhere = [] {
+    vision_track_t req{};
+    req.client = "joh";
+    req.on = true;
+    req.x = req.y = req.heading = std::nan("");
+    return req;
+  };
+  FindAnywhere r;
+  struct JohPose {
+    double x, y, deg;
+  };
+  const std::vector<JohPose> poses = {{6.15, 5.86, 164}, {6.12, 5.87, 161}, {6.36, 5.83, 173}, {3.07, 4.82, 130},
+                                      {3.03, 4.87, 134}, {2.98, 4.92, 126}};
+  for (const JohPose& jp : poses) {
+    auto w = lab_world("lab", jp.x, jp.y, jp.deg, 1997);
+    const int joh = w->robotIndex("joh");
+    Pipeline p(cfg, cal);
+    p.set_camera(camera_of(*w, joh));
+    EXPECT_TRUE(p.on_track(anywhere()).ok());
+    for (int f = 0; f < 3; ++f) {
+      const FrameOutput out = p.on_frame(image_message(render(*w, joh), f, f * 33333));
+      ++r.lab_frames;
+      r.lab_sightings += out.flo && out.flo->visible;
+    }
+  }
+  for (double d : {1.0, 1.5, 2.0, 2.4})
+    for (double head : {0.0, 45.0, 90.0, 135.0, 180.0, 270.0}) {
+      SceneSpec sc;
+      sc.seed = 5;
+      sc.room_w = 8, sc.room_h = 9;
+      sc.joh_x = 4, sc.joh_y = 1, sc.joh_heading_deg = 90;
+      sc.flo = true;
+      sc.flo_x = 4.1, sc.flo_y = 1 + d, sc.flo_heading_deg = 90 + head;
+      auto w = make_world(sc);
+      const int joh = w->robotIndex("joh"), flo = w->robotIndex("flo");
+      Pipeline p(cfg, cal);
+      p.set_camera(camera_of(*w, joh));
+      EXPECT_TRUE(p.on_track(anywhere()).ok());
+      const FrameOutput out = p.on_frame(image_message(render(*w, joh), 0, 0));
+      const Pose t = relative_pose(*w, joh, flo);
+      ++r.views;
+      r.found += out.flo && out.flo->visible && std::hypot(out.flo->x - t.x, out.flo->y - t.y) < 0.3;
+    }
+  return r;
+}
+
+// Flo looked for without a guess (Joh's track request), with the server's configuration:
+// in the standard lab without Flo, seen from where Joh took chair[1]'s seat for Flo in team
+// runs (seed 3 at 517 s and 800 s, "Flo" 1.8-2.0 m ahead, tracked with 9-10 templates); and
+// Flo itself. The seat passes the marker's shape and pattern tests; what it lacks is Flo's
+// body under it (flo.body_max_std).
+TEST(FloAccuracy, NoFloInTheLabWhereFurnitureWasTakenForIt) {
+  pal::Params params = pal::Params::load(std::string(CLEANING_SOURCE_DIR) + "/config/vision_server.yaml");
+  const PipelineConfig cfg = PipelineConfig::from_params(params);
+  const FreeSpaceCalibration cal =
+      FreeSpaceCalibration::load(std::string(CLEANING_SOURCE_DIR) + "/config/vision/free_space_joh.yaml");
+  ASSERT_GT(cfg.flo.finder.body_max_std, 0.0);
+  PipelineConfig unchecked = cfg;
+  unchecked.flo.finder.body_max_std = 0;
+  const FindAnywhere with = find_anywhere(cfg, cal), without = find_anywhere(unchecked, cal);
+  std::printf("the lab without Flo: Flo reported in %d of %d frames (%d without the body check)\n", with.lab_sightings,
+              with.lab_frames, without.lab_sightings);
+  std::printf("Flo found without a guess in %d of %d views (%d without the body check)\n", with.found, with.views,
+              without.found);
+  // Measured: 0 and 2 of 18 frames; Flo found in 11 of 24 views either way.
+  EXPECT_EQ(with.lab_sightings, 0);
+  EXPECT_GT(without.lab_sightings, 0) << "the seat is no longer taken for Flo: this test shows nothing";
+  EXPECT_EQ(with.found, without.found);
+  EXPECT_GE(with.found, 10);
 }
 
 }  // namespace
