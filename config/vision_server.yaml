@@ -28,7 +28,7 @@ flo:                            # tracking Flo's marker (on its top)
   lost_after_frames: 5
   max_rms_px: 2.5
   max_guess_distance_m: 0.8
-  body_max_std: 6.0             # found without a guess, Flo's body side below the marker is one flat face (grey std
+  body_max_std: 6.0             # a candidate needs Flo's body side below the marker, one flat face (grey std
                                 # 1.3-2.6 at 1-2.4 m); chair[1]'s seat, taken for Flo in team runs, has carpet and legs under it (10.2)
   find_anywhere: false          # look for Flo in every frame without a track request
 

@@ -1,12 +1,15 @@
 #pragma once
 // Shared by the accuracy tests: the calibration every test uses (from sim images of bare
-// carpet, computed once per process), and small statistics.
+// carpet, computed once per process), the server's own configuration, and small statistics.
 #include <algorithm>
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include "cleaning/image_t.hpp"
+#include "pal/core/params.hpp"
 #include "tests/vision_server/accuracy/sim_scenes.hpp"
+#include "vision_server/server/pipeline.hpp"
 
 namespace cleaning::vision::simscene {
 
@@ -21,6 +24,15 @@ inline const FreeSpaceCalibration& calibration(int degree) {
   static const FreeSpaceCalibration flat = calibrate_in_sim(bare_carpet_room(7), calibration_config(0));
   static const FreeSpaceCalibration lens = calibrate_in_sim(bare_carpet_room(7), calibration_config(4));
   return degree == 0 ? flat : lens;
+}
+
+// The vision server's configuration and committed calibration, as the running server has them.
+inline PipelineConfig server_config() {
+  pal::Params params = pal::Params::load(std::string(CLEANING_SOURCE_DIR) + "/config/vision_server.yaml");
+  return PipelineConfig::from_params(params);
+}
+inline FreeSpaceCalibration server_calibration() {
+  return FreeSpaceCalibration::load(std::string(CLEANING_SOURCE_DIR) + "/config/vision/free_space_joh.yaml");
 }
 
 // A rendered grey image as the camera's message to the server.

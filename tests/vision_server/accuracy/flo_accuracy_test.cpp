@@ -10,7 +10,6 @@
 #include <map>
 
 #include "tests/vision_server/accuracy/accuracy_common.hpp"
-#include "pal/core/params.hpp"
 #include "vision_server/server/pipeline.hpp"
 
 namespace cleaning::vision::simscene {
@@ -24,15 +23,21 @@ struct Track {
 };
 
 // Joh at (4, 1) looking along +y; Flo `d` m ahead, `lat` m to Joh's left, heading
-// `head` relative to Joh. Tracking starts from the truth perturbed by (dx, dy, dh).
-Track track(double d, double lat, double head_deg, int frames, double left = 0, double right = 0,
-          std::vector<std::pair<double, double>> lighting = {}, double dx = 0.08, double dy = -0.06, double dh = 0.15) {
+// `head` relative to Joh.
+SceneSpec flo_ahead(double d, double lat, double head_deg) {
   SceneSpec s;
   s.seed = 5;
   s.room_w = 8, s.room_h = 9;
   s.joh_x = 4, s.joh_y = 1, s.joh_heading_deg = 90;
   s.flo = true;
   s.flo_x = 4 - lat, s.flo_y = 1 + d, s.flo_heading_deg = 90 + head_deg;
+  return s;
+}
+
+// Flo as flo_ahead places it; tracking starts from the truth perturbed by (dx, dy, dh).
+Track track(double d, double lat, double head_deg, int frames, double left = 0, double right = 0,
+          std::vector<std::pair<double, double>> lighting = {}, double dx = 0.08, double dy = -0.06, double dh = 0.15) {
+  SceneSpec s = flo_ahead(d, lat, head_deg);
   s.lighting = std::move(lighting);
   auto w = make_world(s);
   const int joh = w->robotIndex("joh"), flo = w->robotIndex("flo");
@@ -123,9 +128,7 @@ TEST(FloAccuracy, TrackingKeptWhileFloTurns) {
 namespace cleaning::vision::simscene {
 namespace {
 
-// The standard lab without Flo, seen from where Joh took furniture for Flo in team runs
-// (seed 3 at 517 s and 800 s: "Flo" 1.9-2.0 m ahead, tracked with 9-10 templates): with the
-// server's own configuration, how often the marker finder reports a Flo that is not there.
+// Flo looked for without a guess: reports in the lab without Flo, and Flo itself found.
 struct FindAnywhere {
   int lab_frames = 0, lab_sightings = 0;  // the lab without Flo
   int views = 0, found = 0;               // Flo 1 to 2.4 m ahead at six headings
@@ -159,13 +162,7 @@ FindAnywhere find_anywhere(const PipelineConfig& cfg, const FreeSpaceCalibration
   }
   for (double d : {1.0, 1.5, 2.0, 2.4})
     for (double head : {0.0, 45.0, 90.0, 135.0, 180.0, 270.0}) {
-      SceneSpec sc;
-      sc.seed = 5;
-      sc.room_w = 8, sc.room_h = 9;
-      sc.joh_x = 4, sc.joh_y = 1, sc.joh_heading_deg = 90;
-      sc.flo = true;
-      sc.flo_x = 4.1, sc.flo_y = 1 + d, sc.flo_heading_deg = 90 + head;
-      auto w = make_world(sc);
+      auto w = make_world(flo_ahead(d, -0.1, head));
       const int joh = w->robotIndex("joh"), flo = w->robotIndex("flo");
       Pipeline p(cfg, cal);
       p.set_camera(camera_of(*w, joh));
@@ -184,10 +181,8 @@ FindAnywhere find_anywhere(const PipelineConfig& cfg, const FreeSpaceCalibration
 // Flo itself. The seat passes the marker's shape and pattern tests; what it lacks is Flo's
 // body under it (flo.body_max_std).
 TEST(FloAccuracy, NoFloInTheLabWhereFurnitureWasTakenForIt) {
-  pal::Params params = pal::Params::load(std::string(CLEANING_SOURCE_DIR) + "/config/vision_server.yaml");
-  const PipelineConfig cfg = PipelineConfig::from_params(params);
-  const FreeSpaceCalibration cal =
-      FreeSpaceCalibration::load(std::string(CLEANING_SOURCE_DIR) + "/config/vision/free_space_joh.yaml");
+  const PipelineConfig cfg = server_config();
+  const FreeSpaceCalibration cal = server_calibration();
   ASSERT_GT(cfg.flo.finder.body_max_std, 0.0);
   PipelineConfig unchecked = cfg;
   unchecked.flo.finder.body_max_std = 0;

@@ -94,7 +94,7 @@ TEST(FreeSpaceAccuracy, CalibrationFlattensBareCarpet) {
 }
 
 TEST(FreeSpaceAccuracy, CommittedCalibrationIsTheToolsOutput) {
-  const auto committed = FreeSpaceCalibration::load(std::string(CLEANING_SOURCE_DIR) + "/config/vision/free_space_joh.yaml");
+  const auto committed = server_calibration();
   const FreeSpaceCalibration& lens = calibration(4);
   EXPECT_EQ(committed.lens.degree(), lens.lens.degree());
   ASSERT_EQ(committed.lens.coefficients().size(), lens.lens.coefficients().size());

@@ -9,7 +9,6 @@
 #include <cstdio>
 
 #include "tests/vision_server/accuracy/accuracy_common.hpp"
-#include "pal/core/params.hpp"
 #include "vision_server/server/pipeline.hpp"
 
 namespace cleaning::vision::simscene {
@@ -146,10 +145,8 @@ void print(const char* what, int particles, const ByRange& r) {
 // operator (litter.flat_neutral); with their own low values a pile beyond 2.2 m was never
 // isolated. The grid (16 by 12 cells of 20 pixels) still loses a pile beyond about 2.5 m.
 TEST(LitterAccuracy, FloSizedPilesByRange) {
-  pal::Params params = pal::Params::load(std::string(CLEANING_SOURCE_DIR) + "/config/vision_server.yaml");
-  PipelineConfig cfg = PipelineConfig::from_params(params);
-  const FreeSpaceCalibration cal =
-      FreeSpaceCalibration::load(std::string(CLEANING_SOURCE_DIR) + "/config/vision/free_space_joh.yaml");
+  PipelineConfig cfg = server_config();
+  const FreeSpaceCalibration cal = server_calibration();
   ASSERT_TRUE(cfg.litter.flat_neutral);
   const ByRange small = recall_by_range(cfg, cal, 45), large = recall_by_range(cfg, cal, 86);
   PipelineConfig own = cfg;
@@ -169,13 +166,15 @@ TEST(LitterAccuracy, FloSizedPilesByRange) {
 
 // The same piles just beyond the blind zone, where GoToPile stands for a look back.
 TEST(LitterAccuracy, FloSizedPilesNearTheBlindZone) {
-  pal::Params params = pal::Params::load(std::string(CLEANING_SOURCE_DIR) + "/config/vision_server.yaml");
-  const PipelineConfig cfg = PipelineConfig::from_params(params);
-  const FreeSpaceCalibration cal =
-      FreeSpaceCalibration::load(std::string(CLEANING_SOURCE_DIR) + "/config/vision/free_space_joh.yaml");
+  const PipelineConfig cfg = server_config();
+  const FreeSpaceCalibration cal = server_calibration();
   const ByRange small = recall_by_range(cfg, cal, 45, kNearRanges), large = recall_by_range(cfg, cal, 86, kNearRanges);
   print("near the blind zone", 45, small);
   print("near the blind zone", 86, large);
+  // Measured: 45 particles 0 6 8 8 12, 86 particles 0 10 12 11 12 (of 12).
+  EXPECT_LE(small.found[0] + large.found[0], 2) << "the view's edge no longer cuts a pile at 0.95 m";
+  EXPECT_GE(small.found[4], 11);
+  EXPECT_GE(large.found[4], 11);
   EXPECT_EQ(small.other + large.other, 0);
 }
 
