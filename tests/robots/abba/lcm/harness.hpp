@@ -93,6 +93,14 @@ class Robot {
   }
   int64_t now_us() const { return (next_tick_ - 1) * kSimTickUs; }
 
+  // The unit's states travel on their own socket, so the coordinator's ack can come first
+  // (CI, stop 15: a drain right after tick 0 found none). Waits up to 5 s for n states.
+  bool wait_for_states(std::size_t n) {
+    const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+    while (states.size() < n && std::chrono::steady_clock::now() < until) watcher.handle(20);
+    return states.size() >= n;
+  }
+
   // Sends a command and waits until the unit has handled it.
   void command(cleaning::abba_command_t c) {
     const int64_t before = node->commands();

@@ -110,6 +110,7 @@ TEST(AbbaLcmLearnt, SavedEveryThirtySecondsAndOnStopAndRestoredBitExact) {
   EXPECT_TRUE(r2.node->loaded());
   expect_same_correlations(*r2.net, *twin.net);
   r2.run_to(0);
+  ASSERT_TRUE(r2.wait_for_states(1));
   ASSERT_EQ(r2.states.size(), 1u);
   Snapshot s;
   twin.net->snapshot(s);
