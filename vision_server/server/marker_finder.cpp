@@ -96,8 +96,7 @@ double MarkerFinder::half_mean(const GrayView& frame, const PlanarPose& pose, bo
 double MarkerFinder::body_std(const GrayView& frame, const PlanarPose& pose) const {
   const TopMarker& m = geo_.marker();
   const auto model = m.corners();
-  const double c = std::cos(pose.heading), s = std::sin(pose.heading);
-  auto joh = [&](const Eigen::Vector2d& q) { return Eigen::Vector2d(pose.x + c * q.x() - s * q.y(), pose.y + s * q.x() + c * q.y()); };
+  auto joh = [&](const Eigen::Vector2d& q) { return in_joh_frame(pose, q); };
   // The edge whose midpoint is nearest the camera is the top of the face in view.
   std::size_t best = 0;
   double nearest = 1e9;

@@ -31,10 +31,14 @@ std::array<Eigen::Vector2d, 4> TopMarker::corners() const {
   return {p[0], p[1], p[2], p[3]};
 }
 
-std::optional<Eigen::Vector2d> MarkerGeometry::project(const PlanarPose& pose, const Eigen::Vector2d& q) const {
+Eigen::Vector2d in_joh_frame(const PlanarPose& pose, const Eigen::Vector2d& q) {
   const double c = std::cos(pose.heading), s = std::sin(pose.heading);
-  const Eigen::Vector3d p(pose.x + c * q.x() - s * q.y(), pose.y + s * q.x() + c * q.y(), marker_.height_m);
-  return camera_.project(p);
+  return {pose.x + c * q.x() - s * q.y(), pose.y + s * q.x() + c * q.y()};
+}
+
+std::optional<Eigen::Vector2d> MarkerGeometry::project(const PlanarPose& pose, const Eigen::Vector2d& q) const {
+  const Eigen::Vector2d j = in_joh_frame(pose, q);
+  return camera_.project(Eigen::Vector3d(j.x(), j.y(), marker_.height_m));
 }
 
 std::array<std::optional<Eigen::Vector2d>, TopMarker::kPoints> MarkerGeometry::expected_points(const PlanarPose& pose) const {

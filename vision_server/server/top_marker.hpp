@@ -37,6 +37,9 @@ struct PlanarPose {
   double x = 0, y = 0, heading = 0;  // Flo in Joh's frame
 };
 
+// A point of Flo's frame in Joh's, for Flo at `pose`.
+Eigen::Vector2d in_joh_frame(const PlanarPose& pose, const Eigen::Vector2d& flo_point);
+
 struct MarkerPoseFit {
   bool valid = false;
   PlanarPose pose;
