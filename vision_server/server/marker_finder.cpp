@@ -147,8 +147,10 @@ std::optional<MarkerDetection> MarkerFinder::find_anywhere(const GrayView& frame
     if (front < 0 || rear < 0) continue;
     d.front_contrast = rear - front;
     if (d.front_contrast < config_.front_contrast * gain) continue;
-    d.body_std = body_std(frame, d.pose);
-    if (config_.body_max_std > 0 && (d.body_std < 0 || d.body_std > config_.body_max_std)) continue;
+    if (config_.body_max_std > 0) {
+      const double spread = body_std(frame, d.pose);  // without a guess a body out of view is no Flo either
+      if (spread < 0 || spread > config_.body_max_std) continue;
+    }
     if (!best || d.size_error < best->size_error) best = d;
   }
   return best;

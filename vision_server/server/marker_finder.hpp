@@ -31,7 +31,6 @@ struct MarkerDetection {
   std::array<Eigen::Vector2d, 4> corners;  // image, in TopMarker::corners() order
   double size_error = 0;                   // relative
   double front_contrast = 0;               // rear minus front mean grey (no guess)
-  double body_std = -1;                    // grey spread on the body side below the near edge (no guess; -1: out of view)
 };
 
 class MarkerFinder {
