@@ -116,6 +116,8 @@ flo:
     max_age_s: 60.0               # used this long after the last sighting (seed 3: Flo 0.04, 0.2-0.3, 0.8 and 4-6 m
                                   # off 10, 30, 60 and 120 s after)
     max_gap_s: 2.5                # Flo's samples farther apart are not interpolated
+    max_residual_m: 0.25          # a sighting farther from the spell's rigid fit is the finder's mistake, dropped
+                                  # (the true sightings' error: 1-3 cm, report.json flo_pose_error_m)
     piles: true                   # a pile Joh did not see made is placed from Flo's reckoned pose
     rejoin: true                  # RejoinFlo follows the reckoned pose (FloReckoned); Wander only without it
     look: true                    # LookForFlo drives to the reckoned pose during a dump

@@ -91,6 +91,7 @@ JohConfig JohConfig::load(pal::Params& p) {
   c.reckon.min_baseline_m = p.get<double>("flo.reckon.min_baseline_m", c.reckon.min_baseline_m);
   c.reckon.max_age_s = p.get<double>("flo.reckon.max_age_s", c.reckon.max_age_s);
   c.reckon.max_gap_s = p.get<double>("flo.reckon.max_gap_s", c.reckon.max_gap_s);
+  c.reckon.max_residual_m = p.get_positive("flo.reckon.max_residual_m", c.reckon.max_residual_m);
   c.reckon.piles = p.get<bool>("flo.reckon.piles", c.reckon.piles);
   c.reckon.rejoin = p.get<bool>("flo.reckon.rejoin", c.reckon.rejoin);
   c.reckon.look = p.get<bool>("flo.reckon.look", c.reckon.look);

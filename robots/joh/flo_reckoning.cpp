@@ -8,6 +8,7 @@ namespace joh {
 
 namespace {
 constexpr double kKeepOdometryS = 600.0;
+constexpr std::size_t kMinPairs = 3;  // a rigid fit of fewer checks nothing
 }
 
 void FloReckoning::add_odometry(double t, const Pose& p) {
@@ -40,40 +41,86 @@ std::optional<Pose> FloReckoning::odometry_at(double t, bool extrapolate) const 
   return Pose{a.p.x + f * (b.p.x - a.p.x), a.p.y + f * (b.p.y - a.p.y), wrap(a.p.theta + f * wrap(b.p.theta - a.p.theta))};
 }
 
+namespace {
+struct Pair {
+  double t;
+  Pose joh, flo;
+};
+
+struct Fit {
+  Pose flo_to_joh;
+  std::size_t worst = 0;  // the pair farthest from the fit
+  double worst_m = 0;
+};
+
+// The rigid motion that takes Flo's positions onto Joh's sightings of them in the least-squares
+// sense (the 2-D Kabsch solution: the rotation from the centred cross and dot sums).
+Fit fit(const std::vector<Pair>& pairs) {
+  const double n = static_cast<double>(pairs.size());
+  double fx = 0, fy = 0, jx = 0, jy = 0;
+  for (const auto& p : pairs) fx += p.flo.x, fy += p.flo.y, jx += p.joh.x, jy += p.joh.y;
+  fx /= n, fy /= n, jx /= n, jy /= n;
+  double dot = 0, cross = 0;
+  for (const auto& p : pairs) {
+    const double ax = p.flo.x - fx, ay = p.flo.y - fy, bx = p.joh.x - jx, by = p.joh.y - jy;
+    dot += ax * bx + ay * by;
+    cross += ax * by - ay * bx;
+  }
+  Fit f;
+  f.flo_to_joh.theta = std::atan2(cross, dot);
+  const double c = std::cos(f.flo_to_joh.theta), s = std::sin(f.flo_to_joh.theta);
+  f.flo_to_joh.x = jx - (c * fx - s * fy);
+  f.flo_to_joh.y = jy - (s * fx + c * fy);
+  for (std::size_t i = 0; i < pairs.size(); ++i) {
+    const Pose m = compose(f.flo_to_joh, pairs[i].flo);
+    const double r = std::hypot(pairs[i].joh.x - m.x, pairs[i].joh.y - m.y);
+    if (r > f.worst_m) f.worst_m = r, f.worst = i;
+  }
+  return f;
+}
+
+// How far Flo travelled in the pairs: twice its farthest position from their mean (the length
+// of a straight run).
+double travel(const std::vector<Pair>& pairs) {
+  double mx = 0, my = 0;
+  for (const auto& p : pairs) mx += p.flo.x, my += p.flo.y;
+  mx /= static_cast<double>(pairs.size()), my /= static_cast<double>(pairs.size());
+  double far = 0;
+  for (const auto& p : pairs) far = std::max(far, std::hypot(p.flo.x - mx, p.flo.y - my));
+  return 2 * far;
+}
+}  // namespace
+
 // At each sighting and report, not when asked: the sightings of a spell are dropped
 // spell_s after it, and its link must have been made by then.
 void FloReckoning::relink() {
   if (sightings_.empty()) return;
-  struct Pair {
-    double t;
-    Pose joh, flo;
-  };
   std::vector<Pair> pairs;
   const double last = sightings_.back().t;
   for (const auto& s : sightings_) {
     if (s.t < last - cfg_.spell_s) continue;
     if (const auto o = odometry_at(s.t, false)) pairs.push_back({s.t, s.p, *o});
   }
-  // None yet (Flo's sample after the sightings is still on its way): the last link holds.
-  if (pairs.empty()) return;
-  const Pair& a = pairs.front();
-  const Pair& b = pairs.back();
-  // The rotation from Flo's travel only: a spell in which Flo hardly moved (turning on the
-  // spot at a dump) leaves the last link as it was: the marker's heading is no substitute
-  // (90-180 degrees off in a team run: the header).
-  const double fdx = b.flo.x - a.flo.x, fdy = b.flo.y - a.flo.y;
-  if (std::hypot(fdx, fdy) < cfg_.min_baseline_m) return;
-  FloLink l;
-  l.flo_to_joh.theta = wrap(std::atan2(b.joh.y - a.joh.y, b.joh.x - a.joh.x) - std::atan2(fdy, fdx));
-  const double c = std::cos(l.flo_to_joh.theta), s = std::sin(l.flo_to_joh.theta);
-  double tx = 0, ty = 0;
-  for (const auto& p : pairs) {
-    tx += p.joh.x - (c * p.flo.x - s * p.flo.y);
-    ty += p.joh.y - (s * p.flo.x + c * p.flo.y);
+  // The finder's mistakes (a sighting of something else, metres off: 24 of 454 on a team run)
+  // would turn the frames: the farthest from the fit goes until every sighting agrees with it.
+  std::size_t rejected = 0;
+  std::optional<Fit> f;
+  while (pairs.size() >= kMinPairs) {
+    f = fit(pairs);
+    if (f->worst_m <= cfg_.max_residual_m) break;
+    pairs.erase(pairs.begin() + static_cast<std::ptrdiff_t>(f->worst));
+    ++rejected;
+    f.reset();
   }
-  l.flo_to_joh.x = tx / static_cast<double>(pairs.size());
-  l.flo_to_joh.y = ty / static_cast<double>(pairs.size());
-  l.last_sighting_t = b.t;
+  // Too few that agree (or none yet: Flo's sample after the sightings is still on its way),
+  // or a spell in which Flo hardly moved (turning on the spot at a dump: its positions give
+  // no rotation, and the marker's heading is no substitute, the header): the last link holds.
+  if (!f || travel(pairs) < cfg_.min_baseline_m) return;
+  FloLink l;
+  l.flo_to_joh = f->flo_to_joh;
+  l.last_sighting_t = pairs.back().t;
+  l.sightings = pairs.size();
+  l.rejected = rejected;
   link_ = l;
 }
 

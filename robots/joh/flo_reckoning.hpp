@@ -5,8 +5,9 @@
 // (best effort, "flo_odo"); the sightings of Flo's last visible spell, each in Joh's
 // odometry frame, tie Flo's odometry frame to Joh's (the link), and from then on Flo's pose
 // in Joh's frame is the link composed with Flo's latest odometry, until Flo's drift since
-// the spell makes it useless (max_age_s). The link's rotation comes from Flo's travel during
-// the spell (the same displacement in both frames). Not from the marker's heading against
+// the spell makes it useless (max_age_s). The link is the least-squares rigid fit of Flo's
+// positions during the spell onto the sightings (the same displacements in both frames),
+// sightings farther than max_residual_m from it dropped one by one (the finder's mistakes). Not from the marker's heading against
 // Flo's odometry heading: the marker is nearly square, and the heading the vision server
 // gives was 90 to 180 degrees off in each of three spells of a team run (seed 3, measured
 // offline over its run.lcmlog), while the travel gave the rotation within a degree and Flo's
@@ -24,9 +25,10 @@ namespace joh {
 struct FloReckoningConfig {
   bool on = true;
   double spell_s = 15.0;        // the sightings this long before the last one tie the frames
-  double min_baseline_m = 0.4;  // Flo's travel in the spell for the rotation from travel
+  double min_baseline_m = 0.4;  // Flo's travel in the spell (the rotation is from it)
   double max_age_s = 60.0;      // the link is used this long after the last sighting
   double max_gap_s = 2.5;       // Flo's odometry samples farther apart than this are not interpolated
+  double max_residual_m = 0.25; // a sighting farther than this from the spell's fit is not Flo
   bool piles = true;            // place a pile Joh did not see made from the reckoned pose
   bool rejoin = true;           // FloReckoned true while reckoned (RejoinFlo; Wander without it)
   bool look = true;             // LookForFlo drives to the reckoned pose during a dump
@@ -34,7 +36,9 @@ struct FloReckoningConfig {
 
 struct FloLink {
   Pose flo_to_joh;              // Flo's odometry frame in Joh's odometry frame
-  double last_sighting_t = 0;   // the spell's last sighting
+  double last_sighting_t = 0;   // the spell's last sighting that agreed with the fit
+  std::size_t sightings = 0;    // that agreed with it
+  std::size_t rejected = 0;     // that did not (the finder's mistakes)
 };
 
 class FloReckoning {

@@ -75,6 +75,60 @@ TEST(FloReckoning, ASpellWithTooLittleTravelLeavesTheLastLink) {
   EXPECT_NEAR(l->last_sighting_t, 10.0, 1e-9);
 }
 
+// The finder's mistakes: a spell of Flo's straight run (0-10 s) whose last sightings are of
+// something else 2 m off. Tied by the spell's first and last sightings the frames turned by
+// 11 degrees (atan(2 / 10)), putting Flo 2 m off 30 s later; the fit drops them.
+TEST(FloReckoning, FalseSightingsInASpellAreDroppedAndDoNotTurnTheFrames) {
+  FloReckoning r({});
+  for (int k = 0; k <= 60; ++k) r.add_odometry(k, flo_path(k));
+  int wrong = 0;
+  for (int k = 0; k <= 100; ++k) {
+    const double t = 0.1 * k;
+    Pose p = compose(kLink, flo_path(t));
+    if (k >= 98) p.y += 2.0, ++wrong;  // the last three
+    r.add_sighting(t, p);
+  }
+  ASSERT_EQ(wrong, 3);
+  const auto l = r.link();
+  ASSERT_TRUE(l.has_value());
+  expect_pose(l->flo_to_joh, kLink, 1e-9);
+  EXPECT_EQ(l->rejected, 3u);
+  EXPECT_EQ(l->sightings, 98u);
+  EXPECT_NEAR(l->last_sighting_t, 9.7, 1e-9);  // the last that agreed
+  expect_pose(*r.flo_at(40.0), compose(kLink, flo_path(40.0)), 1e-9);
+}
+
+// Sightings that scatter (the finder's noise, here 5 cm either way) are fitted, not
+// dropped: the link is the least-squares one, within a centimetre and a degree.
+TEST(FloReckoning, NoisySightingsAreFittedNotDropped) {
+  FloReckoning r({});
+  for (int k = 0; k <= 30; ++k) r.add_odometry(k, flo_path(k));
+  int i = 0;
+  for (double t = 0.0; t <= 10.0 + 1e-9; t += 0.1, ++i) {
+    Pose p = compose(kLink, flo_path(t));
+    p.x += (i % 2 ? 0.05 : -0.05), p.y += (i % 3 == 0 ? 0.05 : -0.025);
+    r.add_sighting(t, p);
+  }
+  const auto l = r.link();
+  ASSERT_TRUE(l.has_value());
+  EXPECT_EQ(l->rejected, 0u);
+  EXPECT_NEAR(l->flo_to_joh.x, kLink.x, 0.01);
+  EXPECT_NEAR(l->flo_to_joh.y, kLink.y, 0.01);
+  EXPECT_NEAR(wrap(l->flo_to_joh.theta - kLink.theta), 0.0, 0.0175);
+}
+
+// A spell in which no three sightings agree (each one far from the others): no link.
+TEST(FloReckoning, ASpellWithoutThreeAgreeingSightingsMakesNoLink) {
+  FloReckoning r({});
+  for (int k = 0; k <= 30; ++k) r.add_odometry(k, flo_path(k));
+  for (int k = 0; k <= 10; ++k) {
+    Pose p = compose(kLink, flo_path(k));
+    p.x += (k % 2 ? 1.0 : -1.0) * k, p.y += 0.7 * k * k;
+    r.add_sighting(k, p);
+  }
+  EXPECT_FALSE(r.link().has_value());
+}
+
 TEST(FloReckoning, AfterItsLastReportFloIsKeptOnlyMaxGapLonger) {
   const FloReckoning r = reckoning_seen(0.0, 10.0, 20.0);  // reports end at 20 s
   expect_pose(*r.flo_at(21.0), compose(kLink, flo_path(20.0)), 1e-9);  // its last report
