@@ -38,3 +38,8 @@ flo_fault_test(stuck_whisker test_stuck_whisker_is_noticed_and_flo_stops)
 flo_fault_test(drive_node_killed test_drive_node_killed_flo_stops_and_carries_on RUN_SERIAL TRUE)
 flo_fault_test(master_stalled test_master_stalled_in_lockstep_the_drives_wait_and_the_run_goes_on)
 cleaning_mission_tests(flo_stack.udpmc flo_stack.vcan)
+
+# Not a test: a survey of Flo's collisions from twenty start poses (collision_survey.cpp),
+# for judging a rule over many trajectories rather than one.
+cleaning_executable(flo_collision_survey SOURCES collision_survey.cpp DEPS flo_control sim_world CLI11::CLI11)
+target_compile_definitions(flo_collision_survey PRIVATE CLEANING_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -16,8 +16,8 @@ namespace flo::test {
 
 inline std::string source(const std::string& rel) { return std::string(CLEANING_SOURCE_DIR) + "/" + rel; }
 
-inline FloConfig load_config() {
-  pal::Params p = pal::Params::load(source("config/flo.yaml"));
+inline FloConfig load_config(const std::string& path = source("config/flo.yaml")) {
+  pal::Params p = pal::Params::load(path);
   FloConfig c = FloConfig::load(p);
   p.node("motor_bus");
   p.node("abba");  // the network on LCM: main.cpp
