@@ -251,9 +251,12 @@ def test_set_overrides_reach_the_named_process_and_bad_ones_are_named(tmp_path):
     # A misspelt key reaches flo, which refuses it by name: the override was passed on.
     r = subprocess.run(LAUNCH + ["--out", str(tmp_path / "run"), "--lockstep", "--duration", "20",
                                  "--set", "flo:wheels.gaurd=true"], capture_output=True, text=True, timeout=120)
-    assert r.returncode == 1
-    assert "flo refused its configuration" in r.stdout
-    assert "--set wheels.gaurd=true: unknown key 'wheels.gaurd'" in r.stdout
+    # The whole output on failure: pytest elides the middle of a long string, where the
+    # launcher says which process died first and why (a fresh clone's suite once saw drive_joh and flo end
+    # uncleanly here, and no refusal by flo; not seen on this machine since, under load either).
+    assert r.returncode == 1, r.stdout
+    assert "flo refused its configuration" in r.stdout, r.stdout
+    assert "--set wheels.gaurd=true: unknown key 'wheels.gaurd'" in r.stdout, r.stdout
 
 
 def test_a_configuration_error_stops_the_run_at_once_and_is_named(tmp_path):
@@ -268,8 +271,8 @@ def test_a_configuration_error_stops_the_run_at_once_and_is_named(tmp_path):
                        capture_output=True, text=True, timeout=120, env=env)
     assert time.monotonic() - t0 < 20
     assert r.returncode == 1
-    assert "flo refused its configuration" in r.stdout
-    assert "flo.yaml:" in r.stdout and "unknown key 'control_hzz'" in r.stdout
+    assert "flo refused its configuration" in r.stdout, r.stdout
+    assert "flo.yaml:" in r.stdout and "unknown key 'control_hzz'" in r.stdout, r.stdout
     rep = json.loads((tmp_path / "run" / "report.json").read_text())
     assert rep["processes"]["flo"]["deaths"] == [2]
     assert rep["processes"]["flo"]["restarts"] == 0
