@@ -108,7 +108,8 @@ void Unit::service_health() {
 void Unit::finish_run() {
   if (finished_) return;
   finished_ = true;
-  health_->set_state("stopping", stop_requested() ? "signal " + std::to_string(last_signal()) : "");
+  if (health_->state() != "error")
+    health_->set_state("stopping", stop_requested() ? "signal " + std::to_string(last_signal()) : "");
   for (auto& fn : stop_fns_) {
     try {
       fn();
@@ -119,6 +120,11 @@ void Unit::finish_run() {
   publish_health();
   if (participant_) participant_->leave();
   spdlog::info("{} stopped", opt_.name);
+}
+
+void Unit::fail(const std::string& what) {
+  health_->set_state("error", what);
+  finish_run();
 }
 
 int Unit::run() {
@@ -195,15 +201,27 @@ int UnitMain::run(int argc, char** argv, const std::function<void(Unit&)>& setup
   } catch (const CLI::ParseError& e) {
     return app_.exit(e);
   }
+  std::optional<Unit> unit;
+  bool running = false;
   try {
-    Unit unit(opt_);
-    setup(unit);
-    unit.params().finish();
-    return unit.run();
+    unit.emplace(opt_);
+    setup(*unit);
+    unit->params().finish();
+    running = true;
+    return unit->run();
   } catch (const std::exception& e) {
     std::cerr << opt_.name << ": error: " << e.what() << std::endl;
     spdlog::error("{}", e.what());
-    return 2;
+    if (!running) return kRefusedStatus;
+    // It failed while running, not at its start: what it keeps (a learnt state) is saved as
+    // at a stop, HEALTH says so, and the status is not the refusal's, so that a launcher
+    // restarts it rather than take its configuration for wrong.
+    try {
+      unit->fail(e.what());
+    } catch (const std::exception& again) {
+      spdlog::error("while stopping after the failure: {}", again.what());
+    }
+    return kFailedStatus;
   }
 }
 

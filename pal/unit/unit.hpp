@@ -11,6 +11,7 @@
 //   }
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -82,6 +83,8 @@ class Unit {
   // and run the stop hooks once at the end.
   void service_health();
   void finish_run();
+  // An exception ended the run: HEALTH says "error" with it, and the stop hooks run.
+  void fail(const std::string& what);
   void add_loop_stats(std::function<TaskStats()> fn) { extra_stats_ = std::move(fn); }
 
  private:
@@ -118,7 +121,11 @@ class Unit {
 
 // Parses the command line (common options plus the unit's own), handles --help and
 // errors, builds the Unit, lets `setup` register its work, rejects unknown config keys,
-// and runs. pal::Error anywhere becomes "<name>: error: ..." and exit status 2.
+// and runs. An exception becomes "<name>: error: ..." and exit status kRefusedStatus (2)
+// when it comes before the run (a parameter, an argument, what setup could not open), and
+// kFailedStatus (1) when it ends a run that had begun (the stop hooks have run).
+inline constexpr int kRefusedStatus = 2;
+inline constexpr int kFailedStatus = 1;
 class UnitMain {
  public:
   UnitMain(std::string name, std::string description);

@@ -316,8 +316,13 @@ def main(argv):
             if rc is not None and was_alive:
                 p.deaths.append(rc)
                 say(f"process {p.name} died (exit status {rc}); see {os.path.relpath(logs, os.getcwd())}/{p.name}.log")
+                if rc == 1:
+                    # Status 1 is a run that failed once begun (pal/unit: an exception): say
+                    # what, and restart it.
+                    say(f"{p.name} failed: {last_error(p)}")
                 if rc == 2:
-                    # Status 2 is a bad argument or configuration: a restart would fail the same way.
+                    # Status 2 is an exception before the run began (a parameter, an argument, or
+                    # what setup could not open): a restart would fail the same way.
                     say(f"{p.name} refused its configuration: {last_error(p)}")
                     ended_by = f"{p.name} refused its configuration"
                     break

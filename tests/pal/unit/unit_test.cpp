@@ -138,3 +138,52 @@ TEST(Unit, AChangeOfStateIsToldSoonNotAtTheNextPeriod) {
   EXPECT_EQ(seen, (S{{"running", 0}, {"degraded: whisker left_rear stuck", 50000}, {"running", 150000},
                      {"stopping", 200000}}));
 }
+
+namespace {
+// A UnitMain with the common options, on the wall clock, quiet.
+int run_unit_main(const char* name, const std::function<void(pal::Unit&)>& setup) {
+  pal::UnitMain m(name, "a test unit");
+  std::string prog = name, level = "--log-level=off";
+  char* argv[] = {prog.data(), level.data(), nullptr};
+  return m.run(2, argv, setup);
+}
+}  // namespace
+
+// An exception in the middle of a run is a failure (status 1, which a launcher restarts),
+// not a refusal of the configuration (status 2, which it does not): the stop hooks still
+// run (a learnt state is saved) and the last HEALTH says what failed.
+TEST(UnitMain, AnExceptionWhileRunningFailsAfterTheStopHooksNotRefuses) {
+  pal::LcmNode watcher;
+  std::vector<cleaning::health_t> got;
+  watcher.subscribe<cleaning::health_t>("HEALTH", [&](const cleaning::health_t& m, const std::string&, int64_t) {
+    if (m.name == "failing_unit") got.push_back(m);
+  });
+  bool saved = false;
+  int runs = 0;
+  const int status = run_unit_main("failing_unit", [&](pal::Unit& u) {
+    u.on_stop([&] { saved = true; });
+    u.every(100.0, "t", [&](int64_t) {
+      if (++runs == 3) throw std::runtime_error("the third run broke");
+    });
+  });
+  EXPECT_EQ(status, pal::kFailedStatus);
+  EXPECT_EQ(status, 1);
+  EXPECT_EQ(runs, 3);
+  EXPECT_TRUE(saved);
+  for (int i = 0; i < 200 && (got.empty() || got.back().state != "error"); ++i) watcher.handle(10);
+  ASSERT_FALSE(got.empty());
+  EXPECT_EQ(got.back().state, "error");
+  EXPECT_EQ(got.back().detail, "the third run broke");
+}
+
+// Before the run (setup, the parameters): a refusal, status 2, and nothing was begun.
+TEST(UnitMain, AnExceptionBeforeTheRunIsARefusal) {
+  bool saved = false;
+  const int status = run_unit_main("refusing_unit", [&](pal::Unit& u) {
+    u.on_stop([&] { saved = true; });
+    throw pal::Error("refusing_unit.yaml:3: key 'x': expected a number");
+  });
+  EXPECT_EQ(status, pal::kRefusedStatus);
+  EXPECT_EQ(status, 2);
+  EXPECT_FALSE(saved);
+}
