@@ -51,6 +51,7 @@ struct Fit {
   Pose flo_to_joh;
   std::size_t worst = 0;  // the pair farthest from the fit
   double worst_m = 0;
+  double travel_m = 0;    // Flo's travel in the pairs: twice its farthest position from their mean
 };
 
 // The rigid motion that takes Flo's positions onto Joh's sightings of them in the least-squares
@@ -60,13 +61,15 @@ Fit fit(const std::vector<Pair>& pairs) {
   double fx = 0, fy = 0, jx = 0, jy = 0;
   for (const auto& p : pairs) fx += p.flo.x, fy += p.flo.y, jx += p.joh.x, jy += p.joh.y;
   fx /= n, fy /= n, jx /= n, jy /= n;
-  double dot = 0, cross = 0;
+  Fit f;
+  double dot = 0, cross = 0, far = 0;
   for (const auto& p : pairs) {
     const double ax = p.flo.x - fx, ay = p.flo.y - fy, bx = p.joh.x - jx, by = p.joh.y - jy;
     dot += ax * bx + ay * by;
     cross += ax * by - ay * bx;
+    far = std::max(far, std::hypot(ax, ay));
   }
-  Fit f;
+  f.travel_m = 2 * far;  // the length of a straight run
   f.flo_to_joh.theta = std::atan2(cross, dot);
   const double c = std::cos(f.flo_to_joh.theta), s = std::sin(f.flo_to_joh.theta);
   f.flo_to_joh.x = jx - (c * fx - s * fy);
@@ -79,16 +82,6 @@ Fit fit(const std::vector<Pair>& pairs) {
   return f;
 }
 
-// How far Flo travelled in the pairs: twice its farthest position from their mean (the length
-// of a straight run).
-double travel(const std::vector<Pair>& pairs) {
-  double mx = 0, my = 0;
-  for (const auto& p : pairs) mx += p.flo.x, my += p.flo.y;
-  mx /= static_cast<double>(pairs.size()), my /= static_cast<double>(pairs.size());
-  double far = 0;
-  for (const auto& p : pairs) far = std::max(far, std::hypot(p.flo.x - mx, p.flo.y - my));
-  return 2 * far;
-}
 }  // namespace
 
 // At each sighting and report, not when asked: the sightings of a spell are dropped
@@ -115,7 +108,7 @@ void FloReckoning::relink() {
   // Too few that agree (or none yet: Flo's sample after the sightings is still on its way),
   // or a spell in which Flo hardly moved (turning on the spot at a dump: its positions give
   // no rotation, and the marker's heading is no substitute, the header): the last link holds.
-  if (!f || travel(pairs) < cfg_.min_baseline_m) return;
+  if (!f || f->travel_m < cfg_.min_baseline_m) return;
   FloLink l;
   l.flo_to_joh = f->flo_to_joh;
   l.last_sighting_t = pairs.back().t;

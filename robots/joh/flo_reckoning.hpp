@@ -7,8 +7,9 @@
 // in Joh's frame is the link composed with Flo's latest odometry, until Flo's drift since
 // the spell makes it useless (max_age_s). The link is the least-squares rigid fit of Flo's
 // positions during the spell onto the sightings (the same displacements in both frames),
-// sightings farther than max_residual_m from it dropped one by one (the finder's mistakes). Not from the marker's heading against
-// Flo's odometry heading: the marker is nearly square, and the heading the vision server
+// sightings farther than max_residual_m from it dropped one by one (the finder's mistakes).
+// The rotation is from the positions, not from the marker's heading against Flo's odometry
+// heading: the marker is nearly square, and the heading the vision server
 // gives was 90 to 180 degrees off in each of three spells of a team run (seed 3, measured
 // offline over its run.lcmlog), while the travel gave the rotation within a degree and Flo's
 // position 0.04, 0.2-0.3 and 0.8 m off 10, 30 and 60 s after the spell (3.9-6 m after

@@ -213,8 +213,8 @@ void Perception::place(const PendingReport& r) {
     sx += s.odom.x, sy += s.odom.y, ++n;
     if (!nearest || std::abs(s.t - r.t) < std::abs(nearest->t - r.t)) nearest = &s;
   }
-  // Joh did not see Flo then: where its odometry says it was, if Joh saw it lately enough;
-  // else the pile is for the search of open floor.
+  // Seen then: Flo where Joh saw it. Not seen: where its odometry says it was, if Joh saw it
+  // lately enough; else the pile is for the search of open floor.
   const bool seen = n > 0;
   std::optional<Pose> flo;
   if (seen) flo = Pose{sx / n, sy / n, nearest->odom.theta};

@@ -320,7 +320,7 @@ def main(argv):
                     # Status 1 is a run that failed once begun (pal/unit: an exception): say
                     # what, and restart it.
                     say(f"{p.name} failed: {last_error(p)}")
-                if rc == 2:
+                elif rc == 2:
                     # Status 2 is an exception before the run began (a parameter, an argument, or
                     # what setup could not open): a restart would fail the same way.
                     say(f"{p.name} refused its configuration: {last_error(p)}")
