@@ -3,7 +3,7 @@
 // its body or tyres touch anything, what, where on the body and in which CM. One start pose
 // is one trajectory of a chaotic system; a rule that mends one collision moves the others,
 // and only many starts tell whether it mended more than it moved.
-//   build/bin/flo_collision_survey [--duration 300] [--config my-flo.yaml] [--json out.json]
+//   build/bin/flo_collision_survey [--duration 300] [--config my-flo.yaml] [--json out.json] [--events]
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <array>
@@ -48,6 +48,8 @@ int main(int argc, char** argv) {
   app.add_option("--config", config, "Flo's configuration (a copy of config/flo.yaml with a rule changed)")
       ->check(CLI::ExistingFile);
   app.add_option("--json", json, "write the figures here too");
+  bool events = false;
+  app.add_flag("--events", events, "print each touch of furniture or a wall: when, what, where on the body, the CM, Flo's pose");
   CLI11_PARSE(app, argc, argv);
 
   const flo::FloConfig cfg = flo::test::load_config(config);
@@ -82,6 +84,9 @@ int main(int argc, char** argv) {
         ++by_zone[where];
         ++by_cm[cm];
         ++by_all[kind_of(e.other) + " / " + where + " / " + cm];
+        if (events)
+          std::printf("  touch %.2f s: %s / %s / %s at (%.3f, %.3f, %.0f deg)\n", e.t, e.other.c_str(), where.c_str(),
+                      cm.c_str(), e.pose.x, e.pose.y, e.pose.theta * 180 / M_PI);
         if (first == "-") first = std::to_string(static_cast<int>(e.t)) + " s " + kind_of(e.other);
       }
     }
