@@ -3,7 +3,7 @@
 // its body or tyres touch anything, what, where on the body and in which CM. One start pose
 // is one trajectory of a chaotic system; a rule that mends one collision moves the others,
 // and only many starts tell whether it mended more than it moved.
-//   build/bin/flo_collision_survey [--duration 300] [--config my-flo.yaml] [--json out.json] [--events]
+//   build/bin/flo_collision_survey [--duration 300] [--config my-flo.yaml] [--json out.json] [--events] [--only k]
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <array>
@@ -49,6 +49,9 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingFile);
   app.add_option("--json", json, "write the figures here too");
   bool events = false;
+  int only = -1;
+  app.add_option("--only", only, "run only this start (0-19, in the order of kStarts), e.g. with FLO_TRACE=1 or FLO_DEBUG_T")
+      ->check(CLI::Range(0, 19));
   app.add_flag("--events", events, "print each touch of furniture or a wall: when, what, where on the body, the CM, Flo's pose");
   CLI11_PARSE(app, argc, argv);
 
@@ -56,7 +59,9 @@ int main(int argc, char** argv) {
   int total_static = 0, total_moving = 0, trapped = 0;
   std::map<std::string, int> by_kind, by_zone, by_cm, by_all;
   std::string rows;
-  for (const auto& st : kStarts) {
+  for (std::size_t k = 0; k < kStarts.size(); ++k) {
+    if (only >= 0 && static_cast<int>(k) != only) continue;
+    const auto& st = kStarts[k];
     auto sc = cleaning::sim::loadScenario(flo::test::source("config/scenarios/lab.yaml"));
     for (auto& r : sc.robots)
       if (r.name == "flo") r.pose = {st[0], st[1], st[2] * M_PI / 180};
