@@ -141,6 +141,9 @@ class VacuumCm final : public abba::CompetenceModule {
   explicit VacuumCm(Blackboard& bb) : bb_(bb), pid_(bb.cfg.pid) {}
   void activate(CmContext&) override { pid_.reset(); }
   CmStatus iterate(CmContext&) override {
+    // Its servo turns to litter by walls and furniture, where the guard held it off the litter
+    // (the team vacuumed 0.29 of the lab's litter on seeds 1-3 with it, 0.39 without).
+    bb_.cmd.guard_turn = false;
     const auto& c = bb_.cfg;
     bb_.cmd.tool = c.vacuum_rad_s;
     const LitterTarget* t = bb_.per.target();
@@ -184,6 +187,8 @@ class BumpReflexCm final : public abba::CompetenceModule {
     dir_ = a > 0 ? -1.0 : 1.0;  // turn away from the contact
   }
   CmStatus iterate(CmContext&) override {
+    // A reflex on a contact already made: it turns as it must.
+    bb_.cmd.guard_turn = false;
     const auto& c = bb_.cfg;
     const double dt = bb_.s.t - start_;
     bb_.cmd.tool = 0;
@@ -214,6 +219,8 @@ class UnstickCm final : public abba::CompetenceModule {
   explicit UnstickCm(Blackboard& bb) : bb_(bb) {}
   void activate(CmContext&) override { start_ = bb_.s.t, dir_ = -dir_; }
   CmStatus iterate(CmContext&) override {
+    // Stuck wheels: it turns as it must to get free.
+    bb_.cmd.guard_turn = false;
     bb_.cmd.tool = 0;
     if (bb_.s.t - start_ < 0.5 * bb_.cfg.stuck_hold_s) {
       bb_.cmd.v = -0.15;

@@ -24,6 +24,10 @@ struct Sensors {
 struct Command {
   double v = 0, w = 0;     // m/s, rad/s
   double tool = 0;         // vacuum motor, rad/s (on above 1)
+  // The turn guard (steer.hpp turn_guard) holds a turn while something is beside Joh. A CM
+  // that deals with a contact itself (a bump, stuck wheels) or must turn to what it servos
+  // on near furniture (litter) clears this for its command.
+  bool guard_turn = true;
 };
 
 struct Blackboard {

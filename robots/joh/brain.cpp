@@ -29,11 +29,8 @@ Command Brain::step(const Sensors& s) {
   detect_approach();
   bb_.cmd = Command{};
   net_->tick();
-  // The reflexes that deal with a contact already (a bump, stuck wheels) turn as they must,
-  // and Vacuum's servo on litter (near walls and furniture, where the guard held it off the
-  // litter: the team vacuumed 0.29 of the lab's litter on seeds 1-3 with it, 0.39 without).
-  const std::string a = net_->active_name();
-  if (a != "BumpReflex" && a != "Unstick" && a != "Vacuum") {
+  // The active CM's turn is guarded unless it said otherwise (Command::guard_turn).
+  if (bb_.cmd.guard_turn) {
     const auto g = turn_guard(s.sonar, bb_.cmd.v, bb_.cmd.w, bb_.cfg);
     bb_.cmd.v = g.v, bb_.cmd.w = g.w;
     bb_.turns_held += g.held;

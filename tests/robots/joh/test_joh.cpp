@@ -525,6 +525,25 @@ TEST_F(JohNetwork, BumpReflexStillPressedTriesTheOtherWay) {
   EXPECT_EQ(brain_.blackboard().bumps, 1);
 }
 
+TEST_F(JohNetwork, TheTurnGuardHoldsWandersTurnsButNotTheBumpReflexs) {
+  // A leg 5 cm from the sonar ring beside the axle, on the left: a turn either way would
+  // swing a corner of the box into it (turn_guard).
+  vision(s_.utime);
+  s_.sonar.valid = true;
+  s_.sonar.angle = {0, M_PI / 4, M_PI / 2, 3 * M_PI / 4, M_PI, 5 * M_PI / 4, 3 * M_PI / 2, 7 * M_PI / 4};
+  s_.sonar.range.assign(8, 3.0);
+  s_.sonar.range[2] = 0.05;
+  s_.sonar.max_range = 3.0;
+  EXPECT_EQ(run(100), "Wander");
+  const int64_t held_wandering = brain_.blackboard().turns_held;
+  EXPECT_GT(held_wandering, 0);  // Wander would turn: held
+  // The bump reflex turns as it must (a contact already made): 1.5 s in, on the spot.
+  EXPECT_EQ(run(150, true), "BumpReflex");
+  EXPECT_EQ(cmd_.v, 0.0);
+  EXPECT_NE(cmd_.w, 0.0);
+  EXPECT_EQ(brain_.blackboard().turns_held, held_wandering);
+}
+
 TEST_F(JohNetwork, DodgesSomeoneWalkingAtItFromBehind) {
   vision(s_.utime);
   s_.sonar.valid = true;
