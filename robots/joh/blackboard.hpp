@@ -2,7 +2,10 @@
 // The state Joh's FDs and CMs share within one control tick: the sensors, what vision and
 // radio told it (Perception), and the command being built. The Brain owns it; node types
 // hold a reference.
+#include <cmath>
 #include <cstdint>
+#include <deque>
+#include <utility>
 #include <vector>
 
 #include "robots/joh/config.hpp"
@@ -57,11 +60,29 @@ struct Blackboard {
   double v = 0;            // body speed from odometry, m/s
   int64_t stuck_events = 0;
 
+  // Sonar echoes of the last steer.echo_memory_s, in odometry (time, point): a chair leg
+  // grazes a beam only now and then, and steering must not forget it between.
+  std::deque<std::pair<double, Point>> echoes;
+  int64_t echo_utime = 0;
+  void remember_echoes() {
+    if (cfg.echo_memory_s <= 0 || !s.sonar.valid || s.sonar.utime == echo_utime) return;
+    echo_utime = s.sonar.utime;
+    for (const auto& p : sonar_points(s.sonar)) echoes.emplace_back(s.t, compose(per.pose(), p));
+    while (!echoes.empty() && s.t - echoes.front().first > cfg.echo_memory_s) echoes.pop_front();
+  }
   // Everything steering avoids now: free-space obstacles (if vision is up) and sonar.
   std::vector<Point> obstacles() const {
     std::vector<Point> o = per.vision_ok() ? per.obstacles_body() : std::vector<Point>{};
     const auto sp = sonar_points(s.sonar);
     o.insert(o.end(), sp.begin(), sp.end());
+    if (cfg.echo_memory_s > 0) {
+      const Pose& q = per.pose();
+      const double c = std::cos(q.theta), sn = std::sin(q.theta);
+      for (const auto& [t, p] : echoes) {
+        const double dx = p.x - q.x, dy = p.y - q.y;
+        o.push_back({c * dx + sn * dy, -sn * dx + c * dy});
+      }
+    }
     return o;
   }
 };

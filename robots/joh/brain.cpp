@@ -19,6 +19,7 @@ Command Brain::step(const Sensors& s) {
   bb_.s = s;
   bb_.per.on_odometry(s.utime, s.odo);
   bb_.per.update(s.t);
+  bb_.remember_echoes();
   if (s.bump) {
     if (!bb_.was_pressed && s.t - bb_.last_bump_t > 1.0) ++bb_.bumps;  // presses 1 s apart: one bump
     bb_.last_bump_t = s.t;

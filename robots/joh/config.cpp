@@ -68,6 +68,7 @@ JohConfig JohConfig::load(pal::Params& p) {
   c.stuck_hold_s = p.get<double>("stuck.hold_s", c.stuck_hold_s);
   c.approach_range_m = p.get<double>("dodge.range_m", c.approach_range_m);
   c.approach_speed = p.get<double>("dodge.closing_m_s", c.approach_speed);
+  c.echo_memory_s = p.get<double>("steer.echo_memory_s", c.echo_memory_s);
   c.dodge_hold_s = p.get<double>("dodge.hold_s", c.dodge_hold_s);
   c.turn_corner_m = p.get<double>("turn_guard.corner_m", c.turn_corner_m);
   c.turn_margin_m = p.get<double>("turn_guard.margin_m", c.turn_margin_m);

@@ -79,6 +79,7 @@ struct JohConfig {
   double stuck_hold_s = 3.0;        // the escape (back off, turn) lasts this long
   double approach_range_m = 0.9;    // an echo this near, closing faster than approach_speed
   double approach_speed = 0.3;      // m/s (after Joh's own motion): someone walking at Joh
+  double echo_memory_s = 0.0;       // s: steering avoids sonar echoes this old too (0: the last scan only)
   double dodge_hold_s = 1.8;        // Dodge moves away this long
   // A turn sweeps the box's corners out to corner_m from the centre: with an echo beside
   // Joh within that (and the margin), it first moves straight away (turn_guard, steer.hpp).

@@ -368,6 +368,43 @@ TEST(Perception, APileJustVacuumedIsLookedBackAtOnce) {
   EXPECT_EQ(per.piles_abandoned, 0);
 }
 
+TEST(Steering, AnEchoSeenOnceStaysAnObstacleForTheEchoMemory) {
+  JohConfig c = config();
+  c.echo_memory_s = 1.5;
+  Blackboard bb(c);
+  bb.per.on_odometry(1'000'000, {0, 0, 0});
+  bb.per.update(1.0);
+  bb.s.t = 1.0;
+  bb.s.sonar = SonarScan{true, {0.0, M_PI / 2}, {0.3, 3.0}, 3.0, 0.2, 1'000'000};
+  bb.remember_echoes();
+  // A chair leg 0.5 m ahead in one scan (0.3 m from the ring), then gone from the beam.
+  auto ahead = [&] { return clearance(bb.obstacles(), 0.0, c.half_width); };
+  EXPECT_NEAR(ahead(), 0.5, 0.02);
+  bb.s.sonar = SonarScan{true, {0.0, M_PI / 2}, {3.0, 3.0}, 3.0, 0.2, 1'100'000};
+  bb.s.t = 1.1;
+  bb.remember_echoes();
+  // Joh has driven 0.2 m on: the leg is 0.3 m ahead still, where steering must keep off it.
+  bb.per.on_odometry(1'100'000, {0.2, 0, 0});
+  bb.per.update(1.1);
+  EXPECT_NEAR(ahead(), 0.3, 0.02);
+  // Forgotten after the memory's 1.5 s.
+  bb.s.t = 2.7;
+  bb.s.sonar.utime = 2'700'000;
+  bb.per.on_odometry(2'700'000, {0.2, 0, 0});
+  bb.per.update(2.7);
+  bb.remember_echoes();
+  EXPECT_GT(ahead(), 2.0);
+  // Without the memory only the last scan counts.
+  JohConfig off = config();
+  off.echo_memory_s = 0.0;
+  Blackboard once(off);
+  once.s.sonar = SonarScan{true, {0.0}, {0.3}, 3.0, 0.2, 1'000'000};
+  once.remember_echoes();
+  once.s.sonar = SonarScan{true, {0.0}, {3.0}, 3.0, 0.2, 1'100'000};
+  once.remember_echoes();
+  EXPECT_GT(clearance(once.obstacles(), 0.0, off.half_width), 2.0);
+}
+
 TEST(Perception, FreeFloorInViewIsLookedAt) {
   const JohConfig c = config();
   Perception per(c);
