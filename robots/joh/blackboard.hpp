@@ -2,7 +2,6 @@
 // The state Joh's FDs and CMs share within one control tick: the sensors, what vision and
 // radio told it (Perception), and the command being built. The Brain owns it; node types
 // hold a reference.
-#include <cmath>
 #include <cstdint>
 #include <deque>
 #include <utility>
@@ -61,7 +60,8 @@ struct Blackboard {
   int64_t stuck_events = 0;
 
   // Sonar echoes of the last steer.echo_memory_s, in odometry (time, point): a chair leg
-  // grazes a beam only now and then, and steering must not forget it between.
+  // grazes a beam only now and then, and steering must not forget it between. Brain::step
+  // adds each new scan's before the CMs steer.
   std::deque<std::pair<double, Point>> echoes;
   int64_t echo_utime = 0;
   void remember_echoes() {
@@ -70,19 +70,16 @@ struct Blackboard {
     for (const auto& p : sonar_points(s.sonar)) echoes.emplace_back(s.t, compose(per.pose(), p));
     while (!echoes.empty() && s.t - echoes.front().first > cfg.echo_memory_s) echoes.pop_front();
   }
-  // Everything steering avoids now: free-space obstacles (if vision is up) and sonar.
+  // Everything steering avoids now: free-space obstacles (if vision is up), the last sonar
+  // scan and, with the memory, every remembered echo. (The last scan's echoes are among the
+  // remembered ones too; dropping its direct copy changes the runs through rounding alone:
+  // team seed 1 removed 0.2875 instead of 0.7375, so the figures measured keep it.)
   std::vector<Point> obstacles() const {
     std::vector<Point> o = per.vision_ok() ? per.obstacles_body() : std::vector<Point>{};
     const auto sp = sonar_points(s.sonar);
     o.insert(o.end(), sp.begin(), sp.end());
-    if (cfg.echo_memory_s > 0) {
-      const Pose& q = per.pose();
-      const double c = std::cos(q.theta), sn = std::sin(q.theta);
-      for (const auto& [t, p] : echoes) {
-        const double dx = p.x - q.x, dy = p.y - q.y;
-        o.push_back({c * dx + sn * dy, -sn * dx + c * dy});
-      }
-    }
+    if (cfg.echo_memory_s > 0)
+      for (const auto& e : echoes) o.push_back(to_local(per.pose(), e.second));
     return o;
   }
 };

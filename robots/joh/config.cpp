@@ -23,6 +23,7 @@ JohConfig JohConfig::load(pal::Params& p) {
   c.max_turn = p.get<double>("steer.max_turn_rad_s", c.max_turn);
   c.sonar_stop = p.get<double>("steer.sonar_stop_m", c.sonar_stop);
   c.wander_turn_bias = p.get<double>("steer.turn_bias", c.wander_turn_bias);
+  c.echo_memory_s = p.get<double>("steer.echo_memory_s", c.echo_memory_s);
   c.look_on = p.get<bool>("look.on", c.look_on);
   c.look_cell_m = p.get<double>("look.cell_m", c.look_cell_m);
   c.look_extent_m = p.get<double>("look.extent_m", c.look_extent_m);
@@ -68,7 +69,6 @@ JohConfig JohConfig::load(pal::Params& p) {
   c.stuck_hold_s = p.get<double>("stuck.hold_s", c.stuck_hold_s);
   c.approach_range_m = p.get<double>("dodge.range_m", c.approach_range_m);
   c.approach_speed = p.get<double>("dodge.closing_m_s", c.approach_speed);
-  c.echo_memory_s = p.get<double>("steer.echo_memory_s", c.echo_memory_s);
   c.dodge_hold_s = p.get<double>("dodge.hold_s", c.dodge_hold_s);
   c.turn_corner_m = p.get<double>("turn_guard.corner_m", c.turn_corner_m);
   c.turn_margin_m = p.get<double>("turn_guard.margin_m", c.turn_margin_m);

@@ -34,6 +34,7 @@ struct JohConfig {
   double max_turn = 1.0;            // rad/s
   double sonar_stop = 0.40;         // m: a sonar this close in the corridor blocks it
   double wander_turn_bias = 0.25;   // score per rad of turning away from straight ahead
+  double echo_memory_s = 0.0;       // s: steering avoids sonar echoes this old too (0: the last scan only)
   // Looking for litter (Wander): head where the floor has not been seen for look_stale_s.
   bool look_on = true;              // off: Wander drifts from side to side as it did before
   double look_cell_m = 0.25;        // the look map's cells
@@ -79,7 +80,6 @@ struct JohConfig {
   double stuck_hold_s = 3.0;        // the escape (back off, turn) lasts this long
   double approach_range_m = 0.9;    // an echo this near, closing faster than approach_speed
   double approach_speed = 0.3;      // m/s (after Joh's own motion): someone walking at Joh
-  double echo_memory_s = 0.0;       // s: steering avoids sonar echoes this old too (0: the last scan only)
   double dodge_hold_s = 1.8;        // Dodge moves away this long
   // A turn sweeps the box's corners out to corner_m from the centre: with an echo beside
   // Joh within that (and the margin), it first moves straight away (turn_guard, steer.hpp).

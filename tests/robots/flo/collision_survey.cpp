@@ -51,17 +51,18 @@ int main(int argc, char** argv) {
   bool events = false;
   int only = -1;
   app.add_option("--only", only, "run only this start (0-19, in the order of kStarts), e.g. with FLO_TRACE=1 or FLO_DEBUG_T")
-      ->check(CLI::Range(0, 19));
+      ->check(CLI::Range(0, static_cast<int>(kStarts.size()) - 1));
   app.add_flag("--events", events, "print each touch of furniture or a wall: when, what, where on the body, the CM, Flo's pose");
   CLI11_PARSE(app, argc, argv);
 
   const flo::FloConfig cfg = flo::test::load_config(config);
-  int total_static = 0, total_moving = 0, trapped = 0;
+  int total_static = 0, total_moving = 0, trapped = 0, runs = 0;
   std::map<std::string, int> by_kind, by_zone, by_cm, by_all;
   std::string rows;
   for (std::size_t k = 0; k < kStarts.size(); ++k) {
     if (only >= 0 && static_cast<int>(k) != only) continue;
     const auto& st = kStarts[k];
+    ++runs;
     auto sc = cleaning::sim::loadScenario(flo::test::source("config/scenarios/lab.yaml"));
     for (auto& r : sc.robots)
       if (r.name == "flo") r.pose = {st[0], st[1], st[2] * M_PI / 180};
@@ -105,9 +106,9 @@ int main(int argc, char** argv) {
             ", " + std::to_string(st[2]) + "], \"static\": " + std::to_string(n_static) +
             ", \"moving\": " + std::to_string(n_moving) + "}";
   }
-  std::printf("%zu starts x %.0f s: %d against furniture and walls (%d starts with more than 5), %d against people or "
+  std::printf("%d starts x %.0f s: %d against furniture and walls (%d starts with more than 5), %d against people or "
               "robots\n",
-              kStarts.size(), duration, total_static, trapped, total_moving);
+              runs, duration, total_static, trapped, total_moving);
   auto print = [](const char* what, const std::map<std::string, int>& m) {
     std::printf("  by %s:", what);
     for (const auto& [k, v] : m) std::printf(" %s %d;", k.c_str(), v);
