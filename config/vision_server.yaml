@@ -23,7 +23,10 @@ litter:                         # the interest operator over the normalised grid
 flo:                            # tracking Flo's marker (on its top)
   marker: {length_m: 0.36, width_m: 0.30, height_m: 0.33}
   template_size: 8
-  search_radius: 8
+  search_radius: 8               # px: the least search around a template's prediction ...
+  max_search_radius: 24         # ... and the most, as far as the prediction's 4 sigma reach: Joh's fastest turn
+                                # (1 rad/s) moves the marker ~9 px a frame
+  initial_velocity_px: 10.0     # std of the marker's image velocity when tracking starts (px per frame)
   patch_m: 0.05
   lost_after_frames: 5
   max_rms_px: 2.5

@@ -132,7 +132,7 @@ FloPose FloTracker::update(const GrayView& frame) {
   for (const TrackedPoint& t : network_.points()) {
     pts.push_back(t.position);
     covs.push_back(t.cov);
-    use.push_back(t.cov.trace() / 2 < lim * lim);
+    use.push_back(t.matched && t.cov.trace() / 2 < lim * lim);  // found in this frame (flo_track.cpp)
   }
   FloPose p = pose_from_points(pts, covs, use);
   p.n_matched = matched;

@@ -67,6 +67,11 @@ TemplateNetwork::TemplateNetwork(std::vector<Eigen::Vector2d> model, const Netwo
   if (c.template_size != 8 && c.template_size != 16)
     throw pal::Error("template network: template_size must be 8 or 16, got {}", c.template_size);
   if (c.search_radius < 1) throw pal::Error("template network: search_radius must be >= 1, got {}", c.search_radius);
+  if (c.max_search_radius < c.search_radius)
+    throw pal::Error("template network: max_search_radius ({}) must be >= search_radius ({})", c.max_search_radius,
+                     c.search_radius);
+  if (!(c.initial_velocity_px > 0))
+    throw pal::Error("template network: initial_velocity_px must be > 0, got {}", c.initial_velocity_px);
   if (!(c.patch_m > 0)) throw pal::Error("template network: patch_m must be > 0, got {}", c.patch_m);
   filters_.resize(model_.size());
   captures_.resize(model_.size());
@@ -133,7 +138,8 @@ void TemplateNetwork::initialise(const GrayView& frame, const std::vector<Eigen:
     throw pal::Error("template network: initialise with {} points, the model has {}", image_points.size(), model_.size());
   for (std::size_t i = 0; i < model_.size(); ++i) {
     filters_[i].x << image_points[i], 0, 0;
-    filters_[i].P = Eigen::Vector4d(1, 1, 4, 4).asDiagonal();
+    const double v2 = config_.initial_velocity_px * config_.initial_velocity_px;
+    filters_[i].P = Eigen::Vector4d(1, 1, v2, v2).asDiagonal();
   }
   sync_points();
   light_ = pending_light_ = 1;
@@ -210,10 +216,15 @@ int TemplateNetwork::update(const GrayView& frame) {
       matcher_.replace(ids_[i], Template(old.size(), old.mag_x(), old.mag_y(), px));
     }
   }
-  // 3. Search around the predictions.
+  // 3. Search around the predictions, as far as the gate reaches in x and in y.
   for (std::size_t i = 0; i < n; ++i) {
     const Eigen::Vector2d tl = filters_[i].x.head<2>() - captures_[i].offset - footprint_centre_offset(static_cast<int>(i));
-    matcher_.set_window(ids_[i], Window::around(static_cast<int>(std::lround(tl.x())), static_cast<int>(std::lround(tl.y())), r, r));
+    auto reach = [&](int k) {
+      const double g = config_.gate_sigmas * std::sqrt(filters_[i].P(k, k));
+      return std::clamp(static_cast<int>(std::ceil(g)), r, config_.max_search_radius);
+    };
+    matcher_.set_window(ids_[i], Window::around(static_cast<int>(std::lround(tl.x())), static_cast<int>(std::lround(tl.y())),
+                                                reach(0), reach(1)));
   }
   matcher_.match(frame);
   // 4. Each filter takes its own match.

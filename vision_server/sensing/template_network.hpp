@@ -1,7 +1,8 @@
 #pragma once
 // The network of Kalman filters that tracks the marker's ten templates ([Heinzmann 97]).
 // Each template has a constant-velocity filter of its image position. Every frame:
-//  1. each filter predicts and its template is searched +-search_radius around that;
+//  1. each filter predicts and its template is searched around that, as far as the
+//     prediction's uncertainty reaches (gate_sigmas, between search_radius and max_search_radius);
 //  2. the match updates the filter, with a covariance taken from the valley of the SAD
 //     surface around its minimum (a template on a straight side is sure across the side
 //     and unsure along it), unless the match is gated out (occlusion, mismatch);
@@ -22,7 +23,10 @@ namespace cleaning::vision {
 
 struct NetworkConfig {
   int template_size = 8;
-  int search_radius = 8;
+  int search_radius = 8;               // least search, +-px around the prediction
+  int max_search_radius = 24;          // most: the window grows with the prediction's uncertainty (gate_sigmas)
+  double initial_velocity_px = 10.0;   // std of the image velocity at the start (px per frame): the camera
+                                       // robot's fastest turn moves the marker this fast
   double patch_m = 0.05;               // wanted template footprint on the marker (model units)
   double process_noise_px = 1.0;       // acceleration noise per frame
   double match_floor_px = 0.5;         // least standard deviation of a match

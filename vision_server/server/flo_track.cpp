@@ -74,7 +74,10 @@ FloEstimate FloTrack::update(const GrayView& frame, double gain) {
   for (std::size_t i = 0; i < pts.size(); ++i) {
     img.push_back(pts[i].position);
     covs.push_back(pts[i].cov);
-    use.push_back(pts[i].cov.trace() / 2 < lim * lim);
+    // Only a template that found itself in this frame says where the marker is: the
+    // others are the network's guesses from the rest, which keep each other's covariance
+    // small even when none matched (the camera covered: the last pose was carried on).
+    use.push_back(pts[i].matched && pts[i].cov.trace() / 2 < lim * lim);
     out.points[i] = pts[i].position;
   }
   const MarkerPoseFit fit = geo_.fit(model_, img, covs, use);

@@ -72,6 +72,8 @@ PipelineConfig PipelineConfig::from_params(pal::Params& p) {
   auto& n = c.flo.network;
   n.template_size = p.get<int>("flo.template_size", n.template_size);
   n.search_radius = p.get<int>("flo.search_radius", n.search_radius);
+  n.max_search_radius = p.get<int>("flo.max_search_radius", n.max_search_radius);
+  n.initial_velocity_px = p.get<double>("flo.initial_velocity_px", n.initial_velocity_px);
   n.patch_m = p.get<double>("flo.patch_m", n.patch_m);
   n.gate_sigmas = p.get<double>("flo.gate_sigmas", n.gate_sigmas);
   n.max_sad_per_pixel = p.get<double>("flo.max_sad_per_pixel", n.max_sad_per_pixel);

@@ -117,9 +117,101 @@ TEST(FloAccuracy, TrackingKeptWhileFloTurns) {
               "%.2f deg p95 %.2f deg\n",
               r.visible, r.frames, percentile(r.pos_err, 0.5), percentile(r.pos_err, 0.95), percentile(r.head_err, 0.5),
               percentile(r.head_err, 0.95));
-  EXPECT_GE(r.visible, 65);  // measured 74 of 90, median 0.005 m, p95 6.7 deg
+  EXPECT_GE(r.visible, 65);  // measured 69 of 90, median 0.006 m, p95 6.9 deg
   EXPECT_LT(percentile(r.pos_err, 0.5), 0.02);
   EXPECT_LT(percentile(r.head_err, 0.95), 10.0);
+}
+
+// Joh turning on the spot (wheels at -+w rad/s) with Flo standing `d` m ahead and `lat` m
+// to its left: Flo sweeps across the image. Tracking starts from the truth perturbed as in
+// track(). Per frame: Flo's bearing (truth), and the pose's error if one was reported.
+struct TurnFrame {
+  double bearing_deg = 0, rate_deg_s = 0;
+  bool visible = false;
+  int matched = 0;
+  double err = 0;
+};
+std::vector<TurnFrame> joh_turning(double d, double lat, double w, int frames, const NetworkConfig& net = {}) {
+  SceneSpec s = flo_ahead(d, lat, 0);
+  auto world = make_world(s);
+  const int joh = world->robotIndex("joh"), flo = world->robotIndex("flo");
+  world->setWheelCommand(joh, -w, w);
+  PipelineConfig cfg;
+  cfg.flo.network = net;
+  Pipeline p(cfg, calibration(4));
+  p.set_camera(camera_of(*world, joh));
+  const Pose t0 = relative_pose(*world, joh, flo);
+  vision_track_t req{};
+  req.client = "joh";
+  req.on = true;
+  req.x = t0.x + 0.08, req.y = t0.y - 0.06, req.heading = t0.heading + 0.15;
+  EXPECT_TRUE(p.on_track(req).ok());
+  std::vector<TurnFrame> r;
+  double last_heading = t0.heading;
+  for (int f = 0; f < frames; ++f) {
+    if (f > 0) world->advance(1.0 / 30);
+    const FrameOutput out = p.on_frame(image_message(render(*world, joh), f, f * 33333));
+    const Pose t = relative_pose(*world, joh, flo);
+    TurnFrame tf;
+    tf.bearing_deg = std::atan2(t.y, t.x) / kDeg;
+    tf.rate_deg_s = -std::remainder(t.heading - last_heading, 2 * M_PI) * 30 / kDeg;  // Flo's relative heading turns against Joh
+    last_heading = t.heading;
+    tf.visible = out.flo && out.flo->visible;
+    tf.matched = out.flo ? out.flo->n_tracked : 0;
+    if (tf.visible) tf.err = std::hypot(out.flo->x - t.x, out.flo->y - t.y);
+    r.push_back(tf);
+  }
+  return r;
+}
+
+// Joh turning at its fastest (1 rad/s: the marker moves about 9 px a frame, more than the
+// least search): the network's windows reach as far as its uncertainty, so it holds Flo
+// across the image from the first frames on. With windows of +-8 px and a start at rest it
+// lost Flo within two frames and reported poses 0.06-0.09 m off from the few templates that
+// still matched something.
+TEST(FloAccuracy, TrackingKeptWhileJohTurnsFast) {
+  const auto r = joh_turning(1.9, 0.8, 3.4, 36);
+  int in_view = 0, seen = 0;
+  double worst = 0;
+  for (const TurnFrame& f : r) {
+    std::printf("  bearing %6.1f deg  turn %6.1f deg/s  matched %2d  %s %.3f\n", f.bearing_deg, f.rate_deg_s, f.matched,
+                f.visible ? "seen" : "    ", f.err);
+    in_view += std::abs(f.bearing_deg) < 18;
+    seen += f.visible && std::abs(f.bearing_deg) < 18;
+    if (f.visible) worst = std::max(worst, f.err);
+  }
+  std::printf("Joh turning, Flo at 1.9 m: seen in %d of the %d frames Flo was within 18 deg of the axis, worst error %.3f m\n",
+              seen, in_view, worst);
+  EXPECT_GE(seen, in_view - 2);  // measured 19 of 19, worst 0.015 m
+  EXPECT_LT(worst, 0.03);
+}
+
+// The camera covered after Flo was tracked (every pixel one grey): no template finds
+// itself, and no pose is reported. The network's points still predict each other and
+// keep one another's covariance small; a pose from them was the last pose carried on.
+TEST(FloAccuracy, NoPoseOnceNoTemplateFindsItself) {
+  auto w = make_world(flo_ahead(1.5, 0.1, 30));
+  const int joh = w->robotIndex("joh"), flo = w->robotIndex("flo");
+  PipelineConfig cfg;
+  Pipeline p(cfg, calibration(4));
+  p.set_camera(camera_of(*w, joh));
+  const Pose t0 = relative_pose(*w, joh, flo);
+  vision_track_t req{};
+  req.client = "joh";
+  req.on = true;
+  req.x = t0.x, req.y = t0.y, req.heading = t0.heading;
+  ASSERT_TRUE(p.on_track(req).ok());
+  const cv::Mat img = render(*w, joh);
+  int seen = 0, seen_covered = 0;
+  for (int f = 0; f < 20; ++f) {
+    const cv::Mat frame = f < 10 ? img : cv::Mat(img.size(), img.type(), cv::Scalar(100));
+    const FrameOutput out = p.on_frame(image_message(frame, f, f * 33333));
+    const bool visible = out.flo && out.flo->visible;
+    (f < 10 ? seen : seen_covered) += visible;
+  }
+  std::printf("Flo tracked in %d of 10 frames, then seen in %d of 10 covered frames\n", seen, seen_covered);
+  EXPECT_GE(seen, 9);
+  EXPECT_EQ(seen_covered, 0);
 }
 
 }  // namespace
