@@ -33,6 +33,9 @@ flo:                            # tracking Flo's marker (on its top)
   max_guess_distance_m: 0.8
   body_max_std: 6.0             # a candidate needs Flo's body side below the marker, one flat face (grey std
                                 # 1.3-2.6 at 1-2.4 m); chair[1]'s seat, taken for Flo in team runs, has carpet and legs under it (10.2)
+  pattern_max_range_m: 1.8       # the marker's pattern (Flo's front and left) orders its corners this near; farther
+                                # the guess does (Flo sideways at 2-2.5 m was read the wrong way)
+  pattern_check_frames: 10      # while tracking, the pattern is read this often and a track turned by 90/180 deg set right
   find_anywhere: false          # look for Flo in every frame without a track request
 
 calibration:                    # --calibrate mode

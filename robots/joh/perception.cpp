@@ -134,9 +134,10 @@ void Perception::on_flo(const cleaning::flo_pose_t& m, double now_s) {
   Pose rel{m.x, m.y, m.heading};
   Pose odom = compose(*at, rel);
   // Flo's marker is nearly square: the pose from it may be turned by a multiple of 90
-  // degrees. Flo drives forwards and turns smoothly, so of the four headings the one
-  // nearest its direction of travel (or, turning on the spot, its last heading) is taken.
-  if (!flo_.empty() && ft - flo_.back().t < 1.5 && ft > flo_.back().t) {
+  // degrees, unless the server read the heading from the marker's pattern. Flo drives
+  // forwards and turns smoothly, so of the four headings the one nearest its direction of
+  // travel (or, turning on the spot, its last heading) is taken.
+  if (!m.heading_checked && !flo_.empty() && ft - flo_.back().t < 1.5 && ft > flo_.back().t) {
     const FloSighting& prev = flo_.back();
     double pred = prev.odom.theta;
     // Turning on the spot (its dump), Flo turns up to 1 rad/s, and Joh's sightings can be a

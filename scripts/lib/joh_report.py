@@ -5,7 +5,9 @@ sim_metrics.json (paper section 2: Flo announces piles, Joh places and vacuums t
 - piles_seen_made: piles Joh placed in its odometry frame because it saw Flo when the
   report came (JOH_PILE_ESTIMATE).
 - pile_position_error_m: each estimate (Joh's body frame at its utime) put into the world
-  with Joh's true pose then, against the nearest true pile Flo left before the report.
+  with Joh's true pose then, against the nearest true pile Flo left just before the report
+  (PILE_BEFORE_REPORT_S); piles_seen_made_without_pile: estimates of a report that left no
+  pile in the sim (too little litter in the brush), not measured.
 - piles_reckoned, reckoned_pile_position_error_m, reckoned_piles_vacuumed_in_180s: the same
   for the piles Joh placed from Flo's reckoned pose (its odometry since Joh last saw it,
   JOH_PILE_RECKONED), which are not among the piles seen made.
@@ -15,7 +17,8 @@ sim_metrics.json (paper section 2: Flo announces piles, Joh places and vacuums t
 - flo_pose_error_m: the vision server's Flo position relative to Joh (VISION_FLO, visible,
   within Joh's flo.max_range_m: the sightings Joh uses; flo_pose_error_all_m: all of them)
   against the truth at the frame's time (interpolated), median and 95th percentile; and
-  flo_heading_error_deg, the server's heading of Flo against the truth. flo_false_sightings:
+  flo_heading_error_deg, the server's heading of Flo against the truth (flo_heading_error_checked_deg:
+  of the sightings whose heading the server read from the marker's pattern). flo_false_sightings:
   those of Joh's sightings more than 0.5 m off Flo; flo_pose_error_true_m: the error of the rest.
 - flo_distance_at_dumps_m: how far Joh truly was from Flo when Flo announced each dump
   ("dump_start", retries counted once), median, min and max, and how many of them were within
@@ -38,21 +41,31 @@ import sys
 IN_PILE, VACUUMED = 2, 3   # sim_litter_t's states
 
 
+# Flo's pile appears in the sim about 3 s before its report, and its dumps are 50 s or more
+# apart: a pile left up to this long before a report is that report's.
+PILE_BEFORE_REPORT_S = 20.0
+
+
 def _placed(estimates, piles, truth):
-    """Each estimate's error against the nearest true pile Flo left up to 60 s before its
-    report, and how many of those piles were vacuumed within 180 s of the report."""
-    errs, in_time = [], 0
+    """Each estimate's error against the nearest true pile Flo left up to
+    PILE_BEFORE_REPORT_S before its report, how many of those piles were vacuumed within
+    180 s of the report, and how many estimates had no pile behind them (Flo's brush held
+    too little for one: nothing to measure them against)."""
+    errs, in_time, no_pile = [], 0, 0
     for ut, bx, by, t_report in estimates:
         j = _interp(truth["joh"], ut)
-        cands = [p for p in piles if t_report - 60.0 <= p["t"] <= t_report + 0.5]
-        if not j or not cands:
+        cands = [p for p in piles if t_report - PILE_BEFORE_REPORT_S <= p["t"] <= t_report + 0.5]
+        if not j:
+            continue
+        if not cands:
+            no_pile += 1
             continue
         wx, wy = _world(j, bx, by)
         best = min(cands, key=lambda p: math.hypot(p["x"] - wx, p["y"] - wy))
         errs.append(math.hypot(best["x"] - wx, best["y"] - wy))
         if best["vacuumed_t"] is not None and best["vacuumed_t"] - t_report <= 180.0:
             in_time += 1
-    return errs, in_time
+    return errs, in_time, no_pile
 
 
 def _pct(xs, q):
@@ -133,7 +146,7 @@ def analyse(out, build_dir):
         elif ch == "VISION_FLO":
             m = flo_pose_t.decode(ev.data)
             if m.visible:
-                flo_obs.append((m.utime, m.x, m.y, m.heading))
+                flo_obs.append((m.utime, m.x, m.y, m.heading, m.heading_checked))
         elif ch in ("JOH_PILE_ESTIMATE", "JOH_PILE_RECKONED"):
             m = odometry_t.decode(ev.data)
             (estimates if ch == "JOH_PILE_ESTIMATE" else reckoned).append((m.utime, m.pose.x, m.pose.y, m.v))
@@ -172,8 +185,8 @@ def analyse(out, build_dir):
 
     root = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
     max_range = _joh_flo_range(os.environ.get("CLEANING_CONFIG_DIR", os.path.join(root, "config")))
-    errs, all_errs, herrs = [], [], []
-    for t, x, y, h in flo_obs:
+    errs, all_errs, herrs, checked_herrs = [], [], [], []
+    for t, x, y, h, checked in flo_obs:
         j, f = _interp(truth["joh"], t), _interp(truth["flo"], t)
         if j and f:
             tx, ty = _local(j, f[0], f[1])
@@ -182,6 +195,8 @@ def analyse(out, build_dir):
             if math.hypot(x, y) <= max_range:   # the sightings Joh uses (flo.max_range_m)
                 errs.append(e)
                 herrs.append(abs(math.degrees(math.remainder(h - (f[2] - j[2]), 2 * math.pi))))
+                if checked:
+                    checked_herrs.append(herrs[-1])
     res["flo_pose_error_m"] = {"median": _pct(errs, 0.5), "p95": _pct(errs, 0.95), "samples": len(errs)}
     dists = []
     for ut in sorted(dumps.values()):
@@ -200,6 +215,9 @@ def analyse(out, build_dir):
     res["flo_pose_error_all_m"] = {"median": _pct(all_errs, 0.5), "p95": _pct(all_errs, 0.95), "samples": len(all_errs)}
     # The vision server's heading of Flo as it comes (Joh resolves its 90-degree turns).
     res["flo_heading_error_deg"] = {"median": _pct(herrs, 0.5), "p95": _pct(herrs, 0.95)}
+    # Those the server read from the marker's pattern (heading_checked).
+    res["flo_heading_error_checked_deg"] = {"median": _pct(checked_herrs, 0.5), "p95": _pct(checked_herrs, 0.95),
+                                            "samples": len(checked_herrs)}
 
     piles = []
     sm = os.path.join(out, "sim_metrics.json")
@@ -223,11 +241,12 @@ def analyse(out, build_dir):
                 break
     res["piles_vacuumed"] = sum(1 for p in piles if p["vacuumed_t"] is not None)
 
-    perrs, seen_in_time = _placed(estimates, piles, truth)
+    perrs, seen_in_time, seen_no_pile = _placed(estimates, piles, truth)
     res["pile_position_error_m"] = {"median": _pct(perrs, 0.5), "max": max(perrs) if perrs else None,
                                     "samples": perrs}
     res["seen_piles_vacuumed_in_180s"] = seen_in_time
-    rerrs, reckoned_in_time = _placed(reckoned, piles, truth)
+    res["piles_seen_made_without_pile"] = seen_no_pile
+    rerrs, reckoned_in_time, _ = _placed(reckoned, piles, truth)
     res["piles_reckoned"] = len(reckoned)
     res["reckoned_pile_position_error_m"] = {"median": _pct(rerrs, 0.5), "max": max(rerrs) if rerrs else None,
                                              "samples": rerrs}

@@ -49,8 +49,11 @@ bool FloTrack::try_acquire(const GrayView& frame, double gain, FloEstimate& out)
   ++acquisitions_;
   state_ = TrackState::kTracking;
   bad_frames_ = 0;
+  checked_ = d->oriented;
+  frames_since_check_ = 0;
   out.visible = true;
   out.from_finder = true;
+  out.heading_checked = checked_;
   out.pose = d->pose;
   out.n_tracked = 4;
   out.cov = Eigen::Vector3d(0.05 * 0.05, 0.05 * 0.05, 0.1 * 0.1).asDiagonal();
@@ -90,6 +93,34 @@ FloEstimate FloTrack::update(const GrayView& frame, double gain) {
     bad_frames_ = 0;
     guess_ = fit.pose;
     anywhere_ = false;
+    if (config_.pattern_check_frames > 0 && ++frames_since_check_ >= config_.pattern_check_frames) {
+      frames_since_check_ = 0;
+      const auto k = finder_.pattern_turn(frame, fit.pose);
+      if (k && *k == 0) checked_ = true;
+      if (k && *k != 0) {
+        // The templates are the marker's, put to the wrong points: take them again at the
+        // turned pose's points (they are where the same image features are).
+        PlanarPose turned = fit.pose;
+        turned.heading = std::remainder(turned.heading + *k * M_PI / 2, 2 * M_PI);
+        const auto expected = geo_.expected_points(turned);
+        std::vector<Eigen::Vector2d> pts_now;
+        const int b = config_.border_px;
+        for (const auto& e : expected)
+          if (e && e->x() >= b && e->y() >= b && e->x() < frame.width - b && e->y() < frame.height - b) pts_now.push_back(*e);
+        if (pts_now.size() == expected.size()) {
+          try {
+            network_.initialise(frame, pts_now);
+            ++pattern_turns_;
+            checked_ = true;
+            out.pose = guess_ = turned;
+            for (std::size_t i = 0; i < pts_now.size(); ++i) out.points[i] = pts_now[i];
+          } catch (const pal::Error&) {
+            // a point too near the border for its template: tried again at the next check
+          }
+        }
+      }
+    }
+    out.heading_checked = checked_;
   } else if (++bad_frames_ >= config_.lost_after_frames) {
     ++losses_;
     state_ = TrackState::kSearching;  // near the last good pose

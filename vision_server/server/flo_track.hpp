@@ -2,8 +2,9 @@
 // Tracking Flo for the server: looking for the marker near the pose a client gave
 // (MarkerFinder), then the Kalman template network on its ten points, Flo's pose from
 // the points the network is sure of, and back to looking (near the last good pose)
-// when the network has lost it for a few frames. Optionally, with no pose given,
-// looking for the marker anywhere.
+// when the network has lost it for a few frames; every few frames the marker's pattern is
+// read at the tracked pose, and a track turned by quarter turns is set right. Optionally,
+// with no pose given, looking for the marker anywhere.
 #include <optional>
 
 #include "vision_server/sensing/template_network.hpp"
@@ -19,6 +20,9 @@ struct FloTrackConfig {
   double max_rms_px = 2.5;      // of a pose's reprojection
   int min_points = 4;
   int border_px = 2;            // points closer than this to the border cannot start a template
+  int pattern_check_frames = 10;  // while tracking, the marker's pattern is read this often: a track started
+                                  // turned by 90 or 180 degrees (ordered by the guess, or far off) is turned
+                                  // right and its templates taken again (0: never)
 };
 
 enum class TrackState { kOff, kSearching, kTracking };
@@ -26,6 +30,7 @@ enum class TrackState { kOff, kSearching, kTracking };
 struct FloEstimate {
   bool visible = false;
   bool from_finder = false;     // this frame's pose is the finder's (the network just started)
+  bool heading_checked = false; // the track's corner order is the pattern's (at the start or a check since)
   PlanarPose pose;
   Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
   int n_tracked = 0;
@@ -46,6 +51,7 @@ class FloTrack {
 
   int64_t acquisitions() const { return acquisitions_; }
   int64_t losses() const { return losses_; }
+  int64_t pattern_turns() const { return pattern_turns_; }
   const TemplateNetwork& network() const { return network_; }
   const MarkerGeometry& geometry() const { return geo_; }
 
@@ -61,7 +67,9 @@ class FloTrack {
   bool anywhere_ = false;
   PlanarPose guess_;
   int bad_frames_ = 0;
-  int64_t acquisitions_ = 0, losses_ = 0;
+  int frames_since_check_ = 0;
+  bool checked_ = false;        // the corner order is the pattern's
+  int64_t acquisitions_ = 0, losses_ = 0, pattern_turns_ = 0;
 };
 
 }  // namespace cleaning::vision

@@ -7,7 +7,56 @@
 
 namespace cleaning::vision {
 
+namespace {
+// Metres from the marker's edge: its black frame is 0.036 m wide, its marks lie 0.04-0.076 m in.
+constexpr double kFrameInset = 0.04, kPatternInset = 0.05;
+}  // namespace
+
 MarkerFinder::MarkerFinder(const MarkerGeometry& geometry, const MarkerFinderConfig& config) : geo_(geometry), config_(config) {}
+
+void MarkerFinder::read_pattern(const GrayView& frame, MarkerDetection& d) const {
+  // Just inside the frame (where an order across the marker reaches onto it), and the
+  // pattern further in (the frame's edge blurs into the first centimetres when seen
+  // obliquely).
+  const HalfDark edge = half_dark(frame, d.pose, kFrameInset), inner = half_dark(frame, d.pose, kPatternInset);
+  d.interior_dark = edge.valid ? (edge.front + edge.rear + edge.left + edge.right) / 4 : std::nan("");
+  d.pattern_score = inner.valid ? (inner.left - inner.right) + (inner.front - inner.rear) : std::nan("");
+}
+
+std::optional<std::size_t> MarkerFinder::pattern_order(const std::vector<MarkerDetection>& orders) const {
+  // The pattern's order, where it is clear: the marker's inside is white with black marks
+  // and its frame black, so an order turned by 90 degrees (the rectangle is nearly square)
+  // samples the frame and is darker inside; of the two aligned orders, Flo's front and
+  // left carry more black than its rear and right.
+  if (orders.empty() || std::hypot(orders[0].pose.x, orders[0].pose.y) > config_.pattern_max_range_m) return std::nullopt;
+  double dmin = 1.0;
+  for (const MarkerDetection& o : orders)
+    if (std::isnan(o.interior_dark)) return std::nullopt;
+    else dmin = std::min(dmin, o.interior_dark);
+  std::vector<std::size_t> aligned;
+  for (std::size_t i = 0; i < orders.size(); ++i) {
+    if (orders[i].interior_dark <= dmin + config_.alignment_margin / 2) aligned.push_back(i);
+    else if (orders[i].interior_dark < dmin + config_.alignment_margin) return std::nullopt;  // not separated
+  }
+  if (aligned.empty() || aligned.size() > 2) return std::nullopt;
+  std::sort(aligned.begin(), aligned.end(),
+            [&](std::size_t a, std::size_t b) { return orders[a].pattern_score > orders[b].pattern_score; });
+  const double best = orders[aligned[0]].pattern_score;
+  if (std::isnan(best) || best <= config_.orientation_margin) return std::nullopt;
+  if (aligned.size() == 2 && !(best - orders[aligned[1]].pattern_score > 2 * config_.orientation_margin)) return std::nullopt;
+  return aligned[0];
+}
+
+std::optional<int> MarkerFinder::pattern_turn(const GrayView& frame, const PlanarPose& pose) const {
+  std::vector<MarkerDetection> turns(4);
+  for (int k = 0; k < 4; ++k) {
+    turns[static_cast<std::size_t>(k)].pose = {pose.x, pose.y, pose.heading + k * M_PI / 2};
+    read_pattern(frame, turns[static_cast<std::size_t>(k)]);
+  }
+  const auto k = pattern_order(turns);
+  if (!k) return std::nullopt;
+  return static_cast<int>(*k);
+}
 
 std::vector<MarkerDetection> MarkerFinder::candidates(const GrayView& frame, double gain) const {
   const cv::Mat img(frame.height, frame.width, CV_8UC1, const_cast<std::uint8_t*>(frame.data), static_cast<std::size_t>(frame.stride));
@@ -47,6 +96,7 @@ std::vector<MarkerDetection> MarkerFinder::candidates(const GrayView& frame, dou
       std::reverse(px.begin(), px.end());
       std::reverse(plane.begin(), plane.end());
     }
+    std::vector<MarkerDetection> fits;
     for (int start = 0; start < 4; ++start) {
       std::vector<Eigen::Vector2d> from, to;
       for (int i = 0; i < 4; ++i) {
@@ -65,30 +115,70 @@ std::vector<MarkerDetection> MarkerFinder::candidates(const GrayView& frame, dou
       d.pose = rigid_fit(from, to, {1, 1, 1, 1});
       for (int i = 0; i < 4; ++i) d.corners[static_cast<std::size_t>(i)] = px[static_cast<std::size_t>((start + i) % 4)];
       d.size_error = err;
-      out.push_back(d);
+      read_pattern(frame, d);
+      fits.push_back(d);
     }
+    if (const auto k = pattern_order(fits)) {
+      fits = {fits[*k]};
+      fits[0].oriented = true;
+    }
+    out.insert(out.end(), fits.begin(), fits.end());
   }
   return out;
 }
 
-double MarkerFinder::half_mean(const GrayView& frame, const PlanarPose& pose, bool front) const {
+MarkerFinder::HalfDark MarkerFinder::half_dark(const GrayView& frame, const PlanarPose& pose, double inset) const {
+  HalfDark h;
+  h.front = half_dark_fraction(frame, pose, Half::kFront, inset);
+  h.rear = half_dark_fraction(frame, pose, Half::kRear, inset);
+  h.left = half_dark_fraction(frame, pose, Half::kLeft, inset);
+  h.right = half_dark_fraction(frame, pose, Half::kRight, inset);
+  h.valid = h.front >= 0 && h.rear >= 0 && h.left >= 0 && h.right >= 0;
+  return h;
+}
+
+std::vector<std::uint8_t> MarkerFinder::half_samples(const GrayView& frame, const PlanarPose& pose, Half half, int n_out,
+                                                     int n_across, double inset) const {
   const TopMarker& m = geo_.marker();
-  double sum = 0;
-  int n = 0;
-  const double inset = 0.04;
-  for (int i = 0; i < 8; ++i)
-    for (int j = 0; j < 12; ++j) {
-      const double fx = (i + 0.5) / 8.0 * (m.length_m / 2 - inset);
-      const double x = front ? fx : -fx;
-      const double y = -m.width_m / 2 + inset + (j + 0.5) / 12.0 * (m.width_m - 2 * inset);
+  std::vector<std::uint8_t> g;
+  const bool along = half == Half::kFront || half == Half::kRear;
+  const double sign = half == Half::kFront || half == Half::kLeft ? 1.0 : -1.0;
+  const double hx = m.length_m / 2 - inset, hy = m.width_m / 2 - inset;
+  for (int i = 0; i < n_out; ++i)
+    for (int j = 0; j < n_across; ++j) {
+      // i: from the middle line out to the half's edge; j: across the half.
+      const double out = (i + 0.5) / n_out, across = -1.0 + (j + 0.5) * 2.0 / n_across;
+      const double x = along ? sign * out * hx : across * hx;
+      const double y = along ? across * hy : sign * out * hy;
       const auto p = geo_.project(pose, {x, y});
       if (!p) continue;
       const int u = static_cast<int>(std::lround(p->x())), v = static_cast<int>(std::lround(p->y()));
       if (u < 0 || v < 0 || u >= frame.width || v >= frame.height) continue;
-      sum += frame.at(u, v);
-      ++n;
+      g.push_back(frame.at(u, v));
     }
-  return n ? sum / n : -1;
+  return g;
+}
+
+double MarkerFinder::half_mean(const GrayView& frame, const PlanarPose& pose, Half half) const {
+  const auto g = half_samples(frame, pose, half, 8, 12, 0.04);
+  double sum = 0;
+  for (std::uint8_t v : g) sum += v;
+  return g.empty() ? -1 : sum / static_cast<double>(g.size());
+}
+
+double MarkerFinder::half_dark_fraction(const GrayView& frame, const PlanarPose& pose, Half half, double inset) const {
+  constexpr int kOut = 16, kAcross = 24;
+  auto g = half_samples(frame, pose, half, kOut, kAcross, inset);
+  if (g.size() < kOut * kAcross) return -1;  // partly out of view
+  // Black marks on white: darker than half the half's own white is a mark, whatever the
+  // light and the lens's fall-off across the marker.
+  std::vector<std::uint8_t> sorted = g;
+  const auto k = static_cast<std::ptrdiff_t>(sorted.size() * 9 / 10);
+  std::nth_element(sorted.begin(), sorted.begin() + k, sorted.end());
+  const double limit = 0.5 * sorted[static_cast<std::size_t>(k)];
+  int dark = 0;
+  for (std::uint8_t v : g) dark += v < limit;
+  return static_cast<double>(dark) / static_cast<double>(g.size());
 }
 
 // The side of Flo's body that faces the camera, from just below the marker down to a
@@ -129,7 +219,8 @@ std::optional<MarkerDetection> MarkerFinder::find(const GrayView& frame, const P
   for (const MarkerDetection& d : candidates(frame, gain)) {
     const double dist = std::hypot(d.pose.x - guess.x, d.pose.y - guess.y);
     if (dist > config_.max_guess_distance_m) continue;
-    const double dh = std::abs(std::remainder(d.pose.heading - guess.heading, 2 * M_PI));
+    // The pattern's order stands; else the order nearest the guessed heading.
+    const double dh = d.oriented ? 0.0 : std::abs(std::remainder(d.pose.heading - guess.heading, 2 * M_PI));
     if (dh > M_PI / 4) continue;  // another corner order of the same rectangle is nearer
     // The guess is a place in Joh's view, so as Joh turns it sweeps over the furniture: a
     // seat there is no Flo either (a body side out of view is no evidence against it).
@@ -143,10 +234,10 @@ std::optional<MarkerDetection> MarkerFinder::find(const GrayView& frame, const P
 std::optional<MarkerDetection> MarkerFinder::find_anywhere(const GrayView& frame, double gain) const {
   std::optional<MarkerDetection> best;
   for (MarkerDetection d : candidates(frame, gain)) {
-    const double front = half_mean(frame, d.pose, true), rear = half_mean(frame, d.pose, false);
+    const double front = half_mean(frame, d.pose, Half::kFront), rear = half_mean(frame, d.pose, Half::kRear);
     if (front < 0 || rear < 0) continue;
     d.front_contrast = rear - front;
-    if (d.front_contrast < config_.front_contrast * gain) continue;
+    if (!d.oriented && d.front_contrast < config_.front_contrast * gain) continue;  // the pattern read already
     if (config_.body_max_std > 0) {
       const double spread = body_std(frame, d.pose);  // without a guess a body out of view is no Flo either
       if (spread < 0 || spread > config_.body_max_std) continue;

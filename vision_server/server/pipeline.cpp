@@ -82,6 +82,8 @@ PipelineConfig PipelineConfig::from_params(pal::Params& p) {
   c.flo.max_rms_px = p.get<double>("flo.max_rms_px", c.flo.max_rms_px);
   c.flo.finder.max_guess_distance_m = p.get<double>("flo.max_guess_distance_m", c.flo.finder.max_guess_distance_m);
   c.flo.finder.body_max_std = p.get<double>("flo.body_max_std", c.flo.finder.body_max_std);
+  c.flo.finder.pattern_max_range_m = p.get<double>("flo.pattern_max_range_m", c.flo.finder.pattern_max_range_m);
+  c.flo.pattern_check_frames = p.get<int>("flo.pattern_check_frames", c.flo.pattern_check_frames);
   c.find_flo_anywhere = p.get<bool>("flo.find_anywhere", c.find_flo_anywhere);
   TemplateNetwork check_net(std::vector<Eigen::Vector2d>(10, Eigen::Vector2d::Zero()), n);  // throws on a bad network config
   return c;
@@ -272,6 +274,7 @@ void Pipeline::stage_flo(const GrayView& g, const image_t& img, double gain, Fra
   m.x = e.pose.x;
   m.y = e.pose.y;
   m.heading = e.pose.heading;
+  m.heading_checked = e.heading_checked;
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) m.cov[i * 3 + j] = e.cov(i, j);
   for (int i = 0; i < TopMarker::kPoints; ++i) {

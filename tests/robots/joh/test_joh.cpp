@@ -492,6 +492,26 @@ TEST(Perception, FlosHeadingIsCarriedOnAtItsTurnRateBetweenSparseSightings) {
   EXPECT_NEAR(wrap(per.last_flo()->odom.theta - (M_PI / 2 + 1.44)), 0.0, 1e-9);
 }
 
+TEST(Perception, AHeadingReadFromTheMarkersPatternIsTakenAsItComes) {
+  const JohConfig c = config();
+  Perception per(c);
+  for (int k = 0; k <= 800; ++k) per.on_odometry(k * 10'000, {0, 0, 0});
+  per.update(8.0);
+  // Flo 2 m ahead, standing, its heading (unchecked) 0.3; then the server reads the pattern
+  // and turns its track round: 0.3 + pi, checked. Unchecked, Joh keeps it nearest 0.3.
+  per.on_flo(flo_seen(1'000'000, 2.0, 0.0, 0.3), 8.0);
+  cleaning::flo_pose_t turned = flo_seen(1'100'000, 2.0, 0.0, 0.3 - M_PI);
+  per.on_flo(turned, 8.0);
+  EXPECT_NEAR(wrap(per.last_flo()->odom.theta - 0.3), 0.0, 1e-9);
+  turned = flo_seen(1'200'000, 2.0, 0.0, 0.3 - M_PI);
+  turned.heading_checked = true;
+  per.on_flo(turned, 8.0);
+  EXPECT_NEAR(wrap(per.last_flo()->odom.theta - (0.3 - M_PI)), 0.0, 1e-9);
+  // And the unchecked sightings after it follow the checked one.
+  per.on_flo(flo_seen(1'300'000, 2.0, 0.0, 0.3), 8.0);
+  EXPECT_NEAR(wrap(per.last_flo()->odom.theta - (0.3 - M_PI)), 0.0, 1e-9);
+}
+
 // The network's rules on scripted inputs: which CM Joh's network selects.
 class JohNetwork : public ::testing::Test {
  protected:

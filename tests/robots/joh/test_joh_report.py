@@ -37,9 +37,9 @@ def truth(t, joh, flo):
     return m
 
 
-def sighting(t, x, y, heading=0.0):
+def sighting(t, x, y, heading=0.0, checked=False):
     m = flo_pose_t()
-    m.utime, m.visible, m.x, m.y, m.heading = t, True, x, y, heading
+    m.utime, m.visible, m.x, m.y, m.heading, m.heading_checked = t, True, x, y, heading, checked
     return m
 
 
@@ -88,14 +88,14 @@ def report(tmp_path_factory):
     log = lcm.EventLog(str(out / "run.lcmlog"), "w", overwrite=True)
     events = []
     # Joh stands at (1, 1) facing +x; Flo stands at (3, 1) until 20 s, then at (1, 3), and
-    # from 32 s at (1, 4.5).
-    for k in range(0, 41):
+    # from 32 s (to 65 s) at (1, 4.5).
+    for k in range(0, 66):
         t = k * S
         flo = (3.0, 1.0, 0.5) if t <= 20 * S else (1.0, 3.0, 0.5) if t < 32 * S else (1.0, 4.5, 0.5)
         events.append((t, "SIM_TRUTH", truth(t, (1.0, 1.0, 0.0), flo)))
     # Sightings (Joh's frame): Flo 2 m ahead, seen 0.03 m off and with its heading 0.1 rad
     # off; one 0.8 m off (a chair taken for Flo); one beyond flo.max_range_m (not Joh's).
-    events.append((5 * S, "VISION_FLO", sighting(5 * S, 2.03, 0.0, 0.6)))
+    events.append((5 * S, "VISION_FLO", sighting(5 * S, 2.03, 0.0, 0.6, checked=True)))
     events.append((6 * S, "VISION_FLO", sighting(6 * S, 2.0, 0.8, 0.5)))
     events.append((7 * S, "VISION_FLO", sighting(7 * S, 2.9, 0.0, 0.5)))
     # Two piles announced, the first sent twice (a retry keeps its seq and utime).
@@ -106,6 +106,10 @@ def report(tmp_path_factory):
     # A second dump begun at 35 s, 3.5 m from Joh (beyond the finder's 2.4 m), sent twice.
     events.append((35 * S, "RADIO_TX_FLO", radio(35 * S, 4, "dump_start")))
     events.append((35 * S + 1, "RADIO_TX_FLO", radio(35 * S, 4, "dump_start")))
+    # A third report (at 60 s) that left no pile (the sim has none after 11.5 s): Joh saw
+    # Flo and placed it at 61 s; it is not measured against the pile of 48.5 s before.
+    events.append((60 * S, "RADIO_TX_FLO", radio(60 * S, 5, "pile")))
+    events.append((61 * S, "JOH_PILE_ESTIMATE", estimate(61 * S, 1.0, 0.0, 60.0)))
     # Bumper: pressed at 1 s (held to 1.5 s), pressed again at 1.8 s (within 1 s of the last
     # press: the same bump), and at 4 s: two bumps.
     for t, p in ((1.0, True), (1.5, False), (1.8, True), (2.0, False), (4.0, True), (4.2, False)):
@@ -136,9 +140,9 @@ def report(tmp_path_factory):
 
 
 def test_counts_announcements_once_and_bumps_by_press(report):
-    assert report["piles_announced"] == 2
+    assert report["piles_announced"] == 3
     assert report["bumps"] == 2
-    assert report["piles_seen_made"] == 1          # the reckoned one is not among them
+    assert report["piles_seen_made"] == 2          # the reckoned one is not among them
     assert report["piles_reckoned"] == 1
 
 
@@ -156,6 +160,8 @@ def test_flo_sightings_within_range_against_the_truth(report):
     assert t["samples"] == 1 and t["median"] == pytest.approx(0.03)
     assert report["flo_pose_error_all_m"]["samples"] == 3
     assert report["flo_heading_error_deg"]["median"] == pytest.approx(math.degrees(0.05))
+    c = report["flo_heading_error_checked_deg"]    # the one read from the pattern: 0.1 rad off
+    assert c["samples"] == 1 and c["median"] == pytest.approx(math.degrees(0.1))
 
 
 def test_pile_error_and_vacuumed_within_180_s(report):
@@ -164,6 +170,7 @@ def test_pile_error_and_vacuumed_within_180_s(report):
     assert p["max"] == pytest.approx(math.hypot(0.1, 0.1))
     assert report["piles_vacuumed"] == 1           # 80% of its three gone at 200 s: 188 s on
     assert report["seen_piles_vacuumed_in_180s"] == 0
+    assert report["piles_seen_made_without_pile"] == 1   # the report at 60 s
     r = report["reckoned_pile_position_error_m"]
     assert r["samples"] == [pytest.approx(0.4)] and r["median"] == pytest.approx(0.4)
     assert report["reckoned_piles_vacuumed_in_180s"] == 1

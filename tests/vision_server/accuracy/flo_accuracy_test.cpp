@@ -122,6 +122,76 @@ TEST(FloAccuracy, TrackingKeptWhileFloTurns) {
   EXPECT_LT(percentile(r.head_err, 0.95), 10.0);
 }
 
+// The marker finder's corner order from the pattern (Flo's front and left), Flo 1 to 3 m
+// ahead at twelve headings: of the rectangles found where Flo is, how many are ordered by
+// the pattern, and how many of those point Flo's front the wrong way. The rectangle is
+// nearly square (0.36 x 0.30 m): without the pattern any of its four orders fits, and the
+// tracker's heading came out 90 or 180 degrees off (team runs: median 83-175 deg). The
+// pattern is read to flo.finder.pattern_max_range_m (1.8 m); beyond, the guess orders.
+TEST(FloAccuracy, TheMarkersPatternGivesFlosFront) {
+  const PipelineConfig cfg = server_config();
+  int views = 0, found = 0, found_near = 0, oriented = 0, wrong = 0;
+  for (double d : {1.0, 1.5, 2.0, 2.4, 3.0})
+    for (int k = 0; k < 12; ++k) {
+      const double head = -165.0 + 30.0 * k + (std::getenv("PATTERN_OFFSET") ? std::atof(std::getenv("PATTERN_OFFSET")) : 7.0);
+      auto w = make_world(flo_ahead(d, -0.1, head));
+      const int joh = w->robotIndex("joh"), flo = w->robotIndex("flo");
+      const MarkerGeometry geo(camera_of(*w, joh), cfg.marker);
+      const MarkerFinder finder(geo, cfg.flo.finder);
+      const cv::Mat img = render(*w, joh);
+      const GrayView g{img.data, img.cols, img.rows, static_cast<std::ptrdiff_t>(img.step)};
+      const Pose t = relative_pose(*w, joh, flo);
+      ++views;
+      if (std::getenv("PATTERN_DEBUG")) {
+        std::printf("  d %.1f head %6.1f: black shares at the truth +0/90/180/270:", d, head);
+        for (int q = 0; q < 4; ++q) {
+          const auto h = finder.half_dark(g, PlanarPose{t.x, t.y, t.heading + q * M_PI / 2}, 0.05);
+          std::printf("  F %.3f R %.3f L %.3f Ri %.3f", h.front, h.rear, h.left, h.right);
+        }
+        std::printf("\n");
+      }
+      bool here = false;
+      for (const MarkerDetection& c : finder.candidates(g)) {
+        if (std::hypot(c.pose.x - t.x, c.pose.y - t.y) > 0.15) continue;
+        here = true;
+        if (std::getenv("PATTERN_DEBUG"))
+          std::printf("    candidate heading %7.1f (truth %7.1f) size %.2f dark %.3f score %.3f %s\n", c.pose.heading / kDeg,
+                      t.heading / kDeg, c.size_error, c.interior_dark, c.pattern_score, c.oriented ? "oriented" : "");
+        if (!c.oriented) continue;
+        ++oriented;
+        const double e = std::abs(std::remainder(c.pose.heading - t.heading, 2 * M_PI)) / kDeg;
+        if (e > 30) {
+          ++wrong;
+          std::printf("  wrong: d %.1f head %.1f: found %.1f deg, score %.3f\n", d, head, c.pose.heading / kDeg,
+                      c.pattern_score);
+        }
+      }
+      found += here;
+      found_near += here && d <= cfg.flo.finder.pattern_max_range_m;
+    }
+  std::printf("Flo's marker in %d views: found in %d (%d within 1.8 m), ordered by its pattern in %d, %d of those the wrong way\n",
+              views, found, found_near, oriented, wrong);
+  // Measured (four sets of headings): found within 1.8 m in 15-20 views, ordered by the pattern in
+  // all of them, none the wrong way (2-2.5 m, sideways: some were, before the range limit).
+  EXPECT_EQ(wrong, 0);
+  EXPECT_GE(oriented, found_near * 9 / 10);
+  EXPECT_GE(found_near, 12);
+}
+
+// A track started turned round (the guess 180 degrees off, Flo 2.3 m away: beyond the
+// pattern's range the guess orders the corners) is set right by the pattern once Flo,
+// driving towards Joh, is near enough (flo.pattern_check_frames).
+TEST(FloAccuracy, ATrackStartedTurnedRoundIsSetRightByThePattern) {
+  const Track r = track(2.3, 0.0, 180, 150, 5.0, 5.0, {}, 0.05, -0.05, M_PI);
+  ASSERT_GE(r.head_err.size(), 60u);
+  const std::vector<double> first(r.head_err.begin(), r.head_err.begin() + 5), last(r.head_err.end() - 20, r.head_err.end());
+  std::printf("Flo driving at Joh from 2.3 m, tracked from a guess turned round: visible %d of %d, heading error first %.0f deg, "
+              "last 20 frames median %.1f deg max %.1f deg\n",
+              r.visible, r.frames, percentile(first, 0.5), percentile(last, 0.5), percentile(last, 1.0));
+  EXPECT_GT(percentile(first, 0.5), 150.0);  // the guess's order, far off
+  EXPECT_LT(percentile(last, 1.0), 10.0);    // the pattern's, near
+}
+
 // Joh turning on the spot (wheels at -+w rad/s) with Flo standing `d` m ahead and `lat` m
 // to its left: Flo sweeps across the image. Tracking starts from the truth perturbed as in
 // track(). Per frame: Flo's bearing (truth), and the pose's error if one was reported.
