@@ -34,6 +34,16 @@ SceneSpec flo_ahead(double d, double lat, double head_deg) {
   return s;
 }
 
+// Asks `p` to track Flo from its true pose relative to Joh, perturbed by (dx, dy, dh).
+void start_tracking(Pipeline& p, const sim::World& w, int joh, int flo, double dx, double dy, double dh) {
+  const Pose t0 = relative_pose(w, joh, flo);
+  vision_track_t req{};
+  req.client = "joh";
+  req.on = true;
+  req.x = t0.x + dx, req.y = t0.y + dy, req.heading = t0.heading + dh;
+  ASSERT_TRUE(p.on_track(req).ok());
+}
+
 // Flo as flo_ahead places it; tracking starts from the truth perturbed by (dx, dy, dh).
 Track track(double d, double lat, double head_deg, int frames, double left = 0, double right = 0,
           std::vector<std::pair<double, double>> lighting = {}, double dx = 0.08, double dy = -0.06, double dh = 0.15) {
@@ -45,12 +55,7 @@ Track track(double d, double lat, double head_deg, int frames, double left = 0, 
   PipelineConfig cfg;
   Pipeline p(cfg, calibration(4));
   p.set_camera(camera_of(*w, joh));
-  const Pose t0 = relative_pose(*w, joh, flo);
-  vision_track_t req{};
-  req.client = "joh";
-  req.on = true;
-  req.x = t0.x + dx, req.y = t0.y + dy, req.heading = t0.heading + dh;
-  EXPECT_TRUE(p.on_track(req).ok());
+  start_tracking(p, *w, joh, flo, dx, dy, dh);
   Track r;
   for (int f = 0; f < frames; ++f) {
     if (f > 0) w->advance(1.0 / 30);
@@ -210,14 +215,9 @@ std::vector<TurnFrame> joh_turning(double d, double lat, double w, int frames, c
   cfg.flo.network = net;
   Pipeline p(cfg, calibration(4));
   p.set_camera(camera_of(*world, joh));
-  const Pose t0 = relative_pose(*world, joh, flo);
-  vision_track_t req{};
-  req.client = "joh";
-  req.on = true;
-  req.x = t0.x + 0.08, req.y = t0.y - 0.06, req.heading = t0.heading + 0.15;
-  EXPECT_TRUE(p.on_track(req).ok());
+  start_tracking(p, *world, joh, flo, 0.08, -0.06, 0.15);
   std::vector<TurnFrame> r;
-  double last_heading = t0.heading;
+  double last_heading = relative_pose(*world, joh, flo).heading;
   for (int f = 0; f < frames; ++f) {
     if (f > 0) world->advance(1.0 / 30);
     const FrameOutput out = p.on_frame(image_message(render(*world, joh), f, f * 33333));
@@ -265,12 +265,7 @@ TEST(FloAccuracy, NoPoseOnceNoTemplateFindsItself) {
   PipelineConfig cfg;
   Pipeline p(cfg, calibration(4));
   p.set_camera(camera_of(*w, joh));
-  const Pose t0 = relative_pose(*w, joh, flo);
-  vision_track_t req{};
-  req.client = "joh";
-  req.on = true;
-  req.x = t0.x, req.y = t0.y, req.heading = t0.heading;
-  ASSERT_TRUE(p.on_track(req).ok());
+  start_tracking(p, *w, joh, flo, 0, 0, 0);
   const cv::Mat img = render(*w, joh);
   int seen = 0, seen_covered = 0;
   for (int f = 0; f < 20; ++f) {
