@@ -39,11 +39,10 @@ steer:
   max_turn_rad_s: 1.0
   sonar_stop_m: 0.40
   turn_bias: 0.25
-  echo_memory_s: 0.0              # sonar echoes this old are avoided too, in odometry (0: the last scan only): a chair leg
-                                  # grazes a beam only now and then. With 1.5, team seeds 1-6 removed 0.7375/0.385/0.4175/
-                                  # 0.6125/0.495/0.54 (mean 0.531) against 0.505/0.30/0.4225/0.3775/0.5025/0.475 (0.430)
-                                  # with 0; off until Flo's tracked pose holds while Joh turns fast (joh_stack_lockstep's
-                                  # 240 s run then sees Flo 5 times at 2 m, 3 of them 0.11-0.21 m off: a stale pose repeated)
+  echo_memory_s: 1.5              # sonar echoes this old are avoided too, in odometry (0: the last scan only): a chair leg
+                                  # grazes a beam only now and then. Team 900 s lockstep, seeds 1-12, against 0: litter
+                                  # removed 0.517 against 0.460 (paired +0.057, SE 0.056), Joh's collisions 7.0 against
+                                  # 11.3 a run (paired -4.3, SE 2.7)
 look:                             # Wander looks where the floor was not seen lately (robots/joh/look_map.hpp)
   on: true
   cell_m: 0.25
