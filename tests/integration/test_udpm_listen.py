@@ -115,3 +115,23 @@ def test_the_filter_passes_our_channels_whole_and_first_fragments_only():
     assert passes(_short(b"HEALTH", b""))                 # too short to judge
     # ends right after "ABCDEX\0", inside "ABCDEFGH": still judged by its own name
     assert passes(_first_fragment(b"ABCDEX", b""))
+
+
+def test_the_can_bus_ports_are_kept_out_of_the_ephemeral_range():
+    # scripts/netns-run reserves the robots' udpmc bus ports (scripts/lib/launch.py): a
+    # socket given one as its own port made a bus's bind fail ("Address already in use").
+    reserved = open("/proc/sys/net/ipv4/ip_local_reserved_ports").read().strip()
+    assert "43113-43114" in reserved.split(","), reserved
+    lo, hi = map(int, open("/proc/sys/net/ipv4/ip_local_port_range").read().split())
+    socks = []
+    try:
+        for _ in range(500):
+            s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+            s.bind(("0.0.0.0", 0))
+            socks.append(s)
+        ports = {s.getsockname()[1] for s in socks}
+        assert lo <= min(ports) and max(ports) <= hi
+        assert not ports & {43113, 43114}
+    finally:
+        for s in socks:
+            s.close()
