@@ -62,7 +62,7 @@ TurnGuarded turn_guard(const SonarScan& s, double v, double w, const JohConfig& 
   double nearest = c.turn_corner_m + c.turn_margin_m, bearing = 0;
   bool beside = false;
   for (std::size_t i = 0; i < s.angle.size() && i < s.range.size(); ++i) {
-    if (s.range[i] >= s.max_range - 1e-3 || std::abs(std::sin(s.angle[i])) < 0.5) continue;
+    if (s.range[i] >= s.max_range - 1e-3) continue;
     const double d = s.ring_radius + s.range[i];
     if (d < nearest) nearest = d, bearing = s.angle[i], beside = true;
   }

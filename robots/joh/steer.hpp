@@ -35,9 +35,10 @@ struct Steer {
 Steer steer(const std::vector<Point>& obstacles, double desired, double speed, const JohConfig& c);
 
 // A command (v, w) made safe for what stands beside Joh: turning, the corners of its box
-// sweep out to c.turn_corner_m from the centre, so an echo at the side (more than 30 deg
-// off the axis) nearer than that plus the margin may be struck (people stop beside a
-// robot; Joh turning on the spot hit them). A turn that swings the nearest corner away
+// sweep out to c.turn_corner_m from the centre, so an echo nearer than that plus the
+// margin may be struck, at any bearing: beside, and ahead or behind too (the front edge's
+// corner passes 0.25 m straight ahead 23 deg into a turn). People stop beside a robot,
+// and behind it; Joh turning on the spot hit them. A turn that swings the nearest corner away
 // from the nearest such echo goes ahead; another waits while Joh moves straight away from
 // it (back from one ahead of the axle, on from one behind it), or, with no way out along
 // the axis, becomes that turn. Unchanged when nothing is that near, or the guard is off.

@@ -148,9 +148,16 @@ TEST(Steer, ATurnWaitsForWhatStandsBesideAndJohMovesStraightAwayFirst) {
   g = turn_guard(shut, 0.0, 0.8, c);
   EXPECT_EQ(g.v, 0.0);
   EXPECT_DOUBLE_EQ(g.w, 0.3);
-  // Straight ahead is no matter for a turn (a corner never sweeps there); 0.2 m at the side
-  // (0.4 m from the centre) is clear of the sweep.
-  EXPECT_FALSE(turn_guard(scan(0, 0.05), 0.0, 0.8, c).held);
+  // Straight ahead or behind, 0.25 m from the centre, either turn strikes it (the corner of
+  // the box's front or rear edge passes there 23 deg into the turn; a person stood 2 cm
+  // behind Joh circling in LookForFlo, team seed 1 at 123 s): Joh moves straight away
+  // first. 0.2 m at the side (0.4 m from the centre) is clear of the sweep.
+  g = turn_guard(scan(0, 0.05), 0.0, 0.8, c);
+  EXPECT_TRUE(g.held);
+  EXPECT_DOUBLE_EQ(g.v, -0.1);
+  g = turn_guard(scan(4, 0.05), 0.0, -0.8, c);
+  EXPECT_TRUE(g.held);
+  EXPECT_DOUBLE_EQ(g.v, 0.1);
   EXPECT_FALSE(turn_guard(scan(2, 0.2), 0.0, 0.8, c).held);
   // Driving straight is no turn.
   EXPECT_FALSE(turn_guard(scan(1, 0.05), 0.3, 0.0, c).held);
