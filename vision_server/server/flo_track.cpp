@@ -31,21 +31,26 @@ void FloTrack::start_anywhere() {
 
 void FloTrack::stop() { state_ = TrackState::kOff; }
 
-bool FloTrack::try_acquire(const GrayView& frame, double gain, FloEstimate& out) {
-  const auto d = anywhere_ ? finder_.find_anywhere(frame, gain) : finder_.find(frame, guess_, gain);
-  if (!d) return false;
-  const auto expected = geo_.expected_points(d->pose);
+std::optional<std::vector<Eigen::Vector2d>> FloTrack::start_network(const GrayView& frame, const PlanarPose& pose) {
   std::vector<Eigen::Vector2d> pts;
   const int b = config_.border_px;
-  for (const auto& e : expected) {
-    if (!e || e->x() < b || e->y() < b || e->x() >= frame.width - b || e->y() >= frame.height - b) return false;
+  for (const auto& e : geo_.expected_points(pose)) {
+    if (!e || e->x() < b || e->y() < b || e->x() >= frame.width - b || e->y() >= frame.height - b) return std::nullopt;
     pts.push_back(*e);
   }
   try {
     network_.initialise(frame, pts);
   } catch (const pal::Error&) {
-    return false;  // a point too near the border for its template: keep looking
+    return std::nullopt;  // a point too near the border for its template
   }
+  return pts;
+}
+
+bool FloTrack::try_acquire(const GrayView& frame, double gain, FloEstimate& out) {
+  const auto d = anywhere_ ? finder_.find_anywhere(frame, gain) : finder_.find(frame, guess_, gain);
+  if (!d) return false;
+  const auto pts = start_network(frame, d->pose);
+  if (!pts) return false;  // keep looking
   ++acquisitions_;
   state_ = TrackState::kTracking;
   bad_frames_ = 0;
@@ -57,7 +62,7 @@ bool FloTrack::try_acquire(const GrayView& frame, double gain, FloEstimate& out)
   out.pose = d->pose;
   out.n_tracked = 4;
   out.cov = Eigen::Vector3d(0.05 * 0.05, 0.05 * 0.05, 0.1 * 0.1).asDiagonal();
-  for (std::size_t i = 0; i < pts.size(); ++i) out.points[i] = pts[i];
+  for (std::size_t i = 0; i < pts->size(); ++i) out.points[i] = (*pts)[i];
   return true;
 }
 
@@ -102,21 +107,11 @@ FloEstimate FloTrack::update(const GrayView& frame, double gain) {
         // turned pose's points (they are where the same image features are).
         PlanarPose turned = fit.pose;
         turned.heading = std::remainder(turned.heading + *k * M_PI / 2, 2 * M_PI);
-        const auto expected = geo_.expected_points(turned);
-        std::vector<Eigen::Vector2d> pts_now;
-        const int b = config_.border_px;
-        for (const auto& e : expected)
-          if (e && e->x() >= b && e->y() >= b && e->x() < frame.width - b && e->y() < frame.height - b) pts_now.push_back(*e);
-        if (pts_now.size() == expected.size()) {
-          try {
-            network_.initialise(frame, pts_now);
-            ++pattern_turns_;
-            checked_ = true;
-            out.pose = guess_ = turned;
-            for (std::size_t i = 0; i < pts_now.size(); ++i) out.points[i] = pts_now[i];
-          } catch (const pal::Error&) {
-            // a point too near the border for its template: tried again at the next check
-          }
+        if (const auto pts_now = start_network(frame, turned)) {  // else tried again at the next check
+          ++pattern_turns_;
+          checked_ = true;
+          out.pose = guess_ = turned;
+          for (std::size_t i = 0; i < pts_now->size(); ++i) out.points[i] = (*pts_now)[i];
         }
       }
     }

@@ -57,6 +57,9 @@ class FloTrack {
 
  private:
   bool try_acquire(const GrayView& frame, double gain, FloEstimate& out);
+  // The network started on the marker's points for Flo at `pose`; their image positions, or
+  // nullopt (and the network as it was) if one is too near the border.
+  std::optional<std::vector<Eigen::Vector2d>> start_network(const GrayView& frame, const PlanarPose& pose);
 
   FloTrackConfig config_;
   MarkerGeometry geo_;

@@ -115,7 +115,7 @@ std::vector<MarkerDetection> MarkerFinder::candidates(const GrayView& frame, dou
       d.pose = rigid_fit(from, to, {1, 1, 1, 1});
       for (int i = 0; i < 4; ++i) d.corners[static_cast<std::size_t>(i)] = px[static_cast<std::size_t>((start + i) % 4)];
       d.size_error = err;
-      read_pattern(frame, d);
+      if (std::hypot(d.pose.x, d.pose.y) <= config_.pattern_max_range_m) read_pattern(frame, d);  // else not read
       fits.push_back(d);
     }
     if (const auto k = pattern_order(fits)) {
@@ -160,7 +160,7 @@ std::vector<std::uint8_t> MarkerFinder::half_samples(const GrayView& frame, cons
 }
 
 double MarkerFinder::half_mean(const GrayView& frame, const PlanarPose& pose, Half half) const {
-  const auto g = half_samples(frame, pose, half, 8, 12, 0.04);
+  const auto g = half_samples(frame, pose, half, 8, 12, kFrameInset);
   double sum = 0;
   for (std::uint8_t v : g) sum += v;
   return g.empty() ? -1 : sum / static_cast<double>(g.size());
@@ -171,11 +171,10 @@ double MarkerFinder::half_dark_fraction(const GrayView& frame, const PlanarPose&
   auto g = half_samples(frame, pose, half, kOut, kAcross, inset);
   if (g.size() < kOut * kAcross) return -1;  // partly out of view
   // Black marks on white: darker than half the half's own white is a mark, whatever the
-  // light and the lens's fall-off across the marker.
-  std::vector<std::uint8_t> sorted = g;
-  const auto k = static_cast<std::ptrdiff_t>(sorted.size() * 9 / 10);
-  std::nth_element(sorted.begin(), sorted.begin() + k, sorted.end());
-  const double limit = 0.5 * sorted[static_cast<std::size_t>(k)];
+  // light and the lens's fall-off across the marker (the count needs no order).
+  const auto k = static_cast<std::ptrdiff_t>(g.size() * 9 / 10);
+  std::nth_element(g.begin(), g.begin() + k, g.end());
+  const double limit = 0.5 * g[static_cast<std::size_t>(k)];
   int dark = 0;
   for (std::uint8_t v : g) dark += v < limit;
   return static_cast<double>(dark) / static_cast<double>(g.size());

@@ -7,6 +7,7 @@
 // carries more black than its right (the teeth), its front half more than its rear. The
 // rectangle is nearly square, so without that all four orders fit; where the pattern is
 // not clear (far off, blurred) the order nearest the guessed heading is taken.
+#include <cmath>
 #include <optional>
 #include <vector>
 
@@ -41,10 +42,11 @@ struct MarkerDetection {
   double size_error = 0;                   // relative
   double front_contrast = 0;               // rear minus front mean grey (no guess)
   // The shares of the marker's halves that are black, inside its frame, in this order:
-  double pattern_score = 0;                // left less right plus front less rear (the sim's pattern:
+  double pattern_score = NAN;              // left less right plus front less rear (the sim's pattern:
                                            // about 16 % of the left half, 14 % of the front, 9 % of the
                                            // rear and 6.5 % of the right; NaN if partly out of view)
-  double interior_dark = 0;                // their mean: an order across the marker samples its frame
+  double interior_dark = NAN;              // their mean: an order across the marker samples its frame
+                                           // (both NaN unread: beyond pattern_max_range_m)
   bool oriented = false;                   // the order is the pattern's (else any order that fits)
 };
 

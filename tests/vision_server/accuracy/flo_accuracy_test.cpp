@@ -20,6 +20,7 @@ constexpr double kDeg = M_PI / 180;
 struct Track {
   int frames = 0, visible = 0;
   std::vector<double> pos_err, head_err;  // per visible frame after the first
+  int64_t pattern_turns = 0;              // tracks the pattern set right (FloTrack::pattern_turns)
 };
 
 // Joh at (4, 1) looking along +y; Flo `d` m ahead, `lat` m to Joh's left, heading
@@ -69,6 +70,7 @@ Track track(double d, double lat, double head_deg, int frames, double left = 0, 
     r.pos_err.push_back(std::hypot(out.flo->x - t.x, out.flo->y - t.y));
     r.head_err.push_back(std::abs(std::remainder(out.flo->heading - t.heading, 2 * M_PI)) / kDeg);
   }
+  if (p.flo()) r.pattern_turns = p.flo()->pattern_turns();
   return r;
 }
 
@@ -195,6 +197,7 @@ TEST(FloAccuracy, ATrackStartedTurnedRoundIsSetRightByThePattern) {
               r.visible, r.frames, percentile(first, 0.5), percentile(last, 0.5), percentile(last, 1.0));
   EXPECT_GT(percentile(first, 0.5), 150.0);  // the guess's order, far off
   EXPECT_LT(percentile(last, 1.0), 10.0);    // the pattern's, near
+  EXPECT_EQ(r.pattern_turns, 1);             // set right once, and left so
 }
 
 // Joh turning on the spot (wheels at -+w rad/s) with Flo standing `d` m ahead and `lat` m
