@@ -101,6 +101,14 @@ bool LockstepCoordinator::wait_for_participants(const std::function<bool()>& sho
   }
 }
 
+std::string LockstepCoordinator::late_summary() const {
+  std::vector<std::pair<std::string, int64_t>> v(late_.begin(), late_.end());
+  std::stable_sort(v.begin(), v.end(), [](const auto& a, const auto& b) { return a.second > b.second; });
+  std::string s;
+  for (const auto& [name, n] : v) s += fmt::format("{}{} {}", s.empty() ? "" : ", ", name, n);
+  return s;
+}
+
 bool LockstepCoordinator::tick(const cleaning::sim_clock_t& msg, const std::function<bool()>& should_stop) {
   node_.publish(kClockChannel, msg);
   if (!msg.lockstep) {
@@ -125,6 +133,16 @@ bool LockstepCoordinator::tick(const cleaning::sim_clock_t& msg, const std::func
       node_.publish(kClockChannel, msg);
       ++resends_;
       sent_us = now;
+      std::string names;
+      for (const auto& [name, t] : acked_)
+        if (t < msg.tick) {
+          ++late_[name];
+          names += (names.empty() ? "" : ", ") + name;
+        }
+      // The first few and then every hundredth: enough to say who, not a line a tick.
+      if (resends_ <= 5 || resends_ % 100 == 0)
+        spdlog::warn("lockstep: tick {} not acknowledged within {} s by {}; published again (resend {}; so far {})",
+                     msg.tick, opt_.resend_after_s, names, resends_, late_summary());
     }
     if (now - wait_start > static_cast<int64_t>(opt_.drop_after_s * 1e6)) {
       for (auto it = acked_.begin(); it != acked_.end();) {

@@ -87,6 +87,11 @@ class LockstepCoordinator {
   const std::set<std::string>& participants() const { return participants_; }
   const std::vector<std::string>& dropped() const { return dropped_; }
   int64_t resends() const { return resends_; }
+  // For each participant, how many resends it was one of those that had not acknowledged:
+  // who holds a slow run back (in user-mode Linux a lost or late message costs a resend).
+  const std::map<std::string, int64_t>& late() const { return late_; }
+  // "joh 12, recorder 3" (most first), or "" when no tick was published again.
+  std::string late_summary() const;
 
  private:
   LcmNode& node_;
@@ -95,6 +100,7 @@ class LockstepCoordinator {
   std::map<std::string, int64_t> acked_;      // name -> last tick acked
   std::vector<std::string> dropped_;
   int64_t resends_ = 0;
+  std::map<std::string, int64_t> late_;
 };
 
 }  // namespace pal

@@ -400,6 +400,12 @@ def main(argv):
         "lcm_log": "run.lcmlog",
         "recorder": recorder_report(rec),
     }
+    if lockstep:
+        # Ticks the sim published again for want of an acknowledgement (0.2 s each; the sim's
+        # log names who it waited for): what a slow lockstep run spent waiting on.
+        sim_h = mon.health.get("sim")
+        counters = dict(zip(sim_h.counter_names, sim_h.counter_values)) if sim_h else {}
+        report["lockstep_resends"] = int(counters["lockstep_resends"]) if "lockstep_resends" in counters else None
     for p in everyone:
         h = mon.health.get(p.name)
         report["processes"][p.name] = {
@@ -458,7 +464,9 @@ def main(argv):
     r = report["recorder"]
     if r["deaths"] or r["exit_status"] != 0 or r["write_errors"]:
         bad.append("recorder")
-    say(f"{report['sim_seconds']:.1f} sim s in {wall:.1f} wall s; stopped in {stop_seconds:.2f} s")
+    say(f"{report['sim_seconds']:.1f} sim s in {wall:.1f} wall s; stopped in {stop_seconds:.2f} s"
+        + (f"; {report['lockstep_resends']} ticks published again for want of an acknowledgement (sim.log says whose)"
+           if report.get("lockstep_resends") else ""))
     for n, p in report["processes"].items():
         say(f"  {n:14s} exit {p['exit_status']!s:4s} restarts {p['restarts']}  decode errors {p['decode_errors']}")
     if report.get("litter"):

@@ -35,12 +35,17 @@ if ! VCAN_RUN_NO_VCAN=$(cat "$dir/no_vcan") vcan_net_setup 2>> "$dir/guest.log";
   exit
 fi
 
+while IFS== read -r k v; do
+  echo "$v" > "/proc/sys/net/core/$k" 2>> "$dir/guest.log" || log "cannot set net.core.$k to $v"
+done < "$dir/net_core"
+
 # The caller's environment and working directory, then the command itself.
 . "$dir/env"
 cd "$(cat "$dir/cwd")" || { log "cannot cd to $(cat "$dir/cwd")"; echo 125 > "$dir/rc"; exit; }
 date +%s.%N > "$dir/t_ready"
 timeout --kill-after=2 "$(cat "$dir/timeout")" "${cmd[@]}" < /dev/null > "$dir/stdout" 2> "$dir/stderr"
 rc=$?
+awk '$1 == "Udp:" && ++n == 2 { print $6 }' /proc/net/snmp > "$dir/udp_rcvbuf_errors"
 sync
 echo $rc > "$dir/rc.tmp" && mv "$dir/rc.tmp" "$dir/rc"
 sync

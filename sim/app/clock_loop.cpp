@@ -66,6 +66,7 @@ ClockLoopResult ClockLoop::run(const StepFn& step) {
   res.wall_s = static_cast<double>(pal::monotonic_us() - wall0) * 1e-6;
   res.dropped = coord_.dropped();
   res.resends = coord_.resends();
+  res.late = coord_.late_summary();
   return res;
 }
 

@@ -26,6 +26,7 @@ struct ClockLoopResult {
   double wall_s = 0.0;
   std::vector<std::string> dropped;
   int64_t resends = 0;
+  std::string late;                // who the resends waited for (LockstepCoordinator::late_summary)
 };
 
 class ClockLoop {
@@ -35,6 +36,7 @@ class ClockLoop {
   ClockLoop(pal::Unit& unit, ClockLoopOptions opt);
   ClockLoopResult run(const StepFn& step);
   int64_t tick_us() const { return tick_us_; }
+  int64_t resends() const { return coord_.resends(); }
   const pal::TaskStats& stats() const { return stats_; }
 
  private:

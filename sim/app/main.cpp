@@ -59,14 +59,16 @@ int main(int argc, char** argv) {
     u.health().add_counter("sim_seconds", [&world] { return world.time(); });
     u.health().add_counter("camera_frames", [&bridge] { return static_cast<double>(bridge.camera_frames()); });
     u.health().add_counter("drive_commands", [&bridge] { return static_cast<double>(bridge.commands()); });
+    u.health().add_counter("lockstep_resends", [&loop] { return static_cast<double>(loop.resends()); });
     u.health().add_counter("litter_on_floor", [&world] { return world.metrics().litter.on_floor; });
     u.health().set_state("running", "scenario " + world.scenario().name);
     spdlog::info("scenario {} ({}), seed {}, {} robot(s), {} litter particles", world.scenario().name, scenario, seed,
                  world.robotCount(), world.litter().size());
     const auto res = loop.run([&](int64_t tick, int64_t t) { bridge.tick(tick, t, loop.tick_us()); });
     bridge.publish_metrics(static_cast<int64_t>(world.time() * 1e6));
-    spdlog::info("ran {} ticks: {:.2f} sim s in {:.2f} wall s ({:.1f}x real time){}", res.ticks, res.sim_s,
+    spdlog::info("ran {} ticks: {:.2f} sim s in {:.2f} wall s ({:.1f}x real time){}{}", res.ticks, res.sim_s,
                  res.wall_s, res.wall_s > 0 ? res.sim_s / res.wall_s : 0.0,
+                 res.resends == 0 ? "" : fmt::format(", {} ticks published again (late: {})", res.resends, res.late),
                  res.dropped.empty() ? "" : fmt::format(", dropped participants: {}", fmt::join(res.dropped, ",")));
     spdlog::info("state hash {:016x}", world.stateHash());
     // Timed: it is most of the sim's stop, which the launcher wants within 2 s.

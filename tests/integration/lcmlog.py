@@ -16,28 +16,53 @@ def events(path):
         yield ev.channel, ev.data, ev.timestamp
 
 
+def last_sim_clock(out):
+    """The sim time (s) of the last SIM_CLOCK in OUT/run.lcmlog, or None; read by headers,
+    not decoded (the log may be large). OSError when there is no log."""
+    import struct
+    last = None
+    with open(os.path.join(out, "run.lcmlog"), "rb") as f:
+        while True:
+            h = f.read(28)
+            if len(h) < 28:
+                break
+            _, _, _, cl, dl = struct.unpack(">Iqqii", h)
+            ch = f.read(cl)
+            if ch == b"SIM_CLOCK" and dl >= 24:
+                body = f.read(dl)
+                last = struct.unpack(">q", body[16:24])[0] * 1e-6  # after the fingerprint and tick
+            else:
+                f.seek(dl, 1)
+    return last
+
+
+def pace_give_up(out, duration, timeout, after_s=300.0):
+    """For proctree.run_whole(give_up=...): after AFTER_S wall seconds, why a run of DURATION
+    sim seconds cannot end within TIMEOUT at the pace it has kept so far (or None)."""
+    def check(elapsed):
+        if elapsed < after_s:
+            return None
+        try:
+            sim = last_sim_clock(out) or 0.0
+        except OSError:
+            sim = 0.0
+        if sim <= 0.0:
+            return f"no sim time after {elapsed:.0f} s"
+        projected = elapsed / sim * duration
+        if projected <= timeout:
+            return None
+        return (f"{sim:.1f} of {duration:g} sim s in {elapsed:.0f} wall s ({elapsed / sim:.1f} wall s a sim "
+                f"second): at that pace {projected:.0f} s, more than its {timeout:g} s")
+    return check
+
+
 def where_it_got(out):
     """What a run that ran out of time had done: the sim time of the last SIM_CLOCK in its
-    run.lcmlog (read by headers, not decoded: the log may be large) and the last lines of
-    each process log. For a test's timeout message."""
-    import struct
+    run.lcmlog and the last lines of each process log. For a test's timeout message."""
     lines = []
-    path = os.path.join(out, "run.lcmlog")
-    last = None
     try:
-        with open(path, "rb") as f:
-            while True:
-                h = f.read(28)
-                if len(h) < 28:
-                    break
-                _, _, stamp, cl, dl = struct.unpack(">Iqqii", h)
-                ch = f.read(cl)
-                if ch == b"SIM_CLOCK" and dl >= 16:
-                    body = f.read(dl)
-                    last = (struct.unpack(">q", body[16:24])[0] * 1e-6, stamp)  # after the fingerprint and tick
-                else:
-                    f.seek(dl, 1)
-        lines.append(f"run.lcmlog: last SIM_CLOCK sim {last[0]:.2f} s" if last else "run.lcmlog: no SIM_CLOCK")
+        last = last_sim_clock(out)
+        lines.append(f"run.lcmlog: last SIM_CLOCK sim {last:.2f} s" if last is not None else "run.lcmlog: no SIM_CLOCK")
     except OSError as e:
         lines.append(f"run.lcmlog: {e}")
     logs = os.path.join(out, "logs")

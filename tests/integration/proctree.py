@@ -65,20 +65,33 @@ def stop_tree(p):
     p.wait()
 
 
-def run_whole(cmd, cwd, timeout, explain=None):
+def run_whole(cmd, cwd, timeout, explain=None, env=None, give_up=None, every=30.0):
     """CMD in a session of its own, to its end: its output (stdout and stderr) as text, and
     an AssertionError if it fails. Out of time, or stopped by CTest or a Ctrl-C, the whole
     of it is stopped (stop_tree), so that no process set or user-mode Linux is left running;
-    a timeout's error adds explain(), if given (e.g. lcmlog.where_it_got)."""
+    a timeout's error adds explain(), if given (e.g. lcmlog.where_it_got). ENV: the
+    environment (None: this one's). GIVE_UP(elapsed_s), asked every EVERY seconds, returns why
+    the run cannot end in time (it is then stopped as on a timeout) or None."""
     p = subprocess.Popen(cmd, cwd=cwd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
-                         start_new_session=True)
+                         start_new_session=True, env=env)
+    t0 = time.monotonic()
     try:
-        text, _ = p.communicate(timeout=timeout)
-    except BaseException as e:
+        while True:
+            left = timeout - (time.monotonic() - t0)
+            try:
+                # communicate() may be called again after its timeout (the output is kept).
+                text, _ = p.communicate(timeout=max(0.0, min(left, every if give_up else left)))
+                break
+            except subprocess.TimeoutExpired:
+                elapsed = time.monotonic() - t0
+                why = give_up(elapsed) if give_up and elapsed < timeout else None
+                if why or elapsed >= timeout:
+                    raise AssertionError(
+                        f"{' '.join(cmd)} " + (f"given up after {elapsed:.0f} s: {why}" if why
+                                               else f"did not finish within {timeout} s")
+                        + (f"; it had got to:\n{explain()}" if explain else "")) from None
+    except BaseException:
         stop_tree(p)
-        if isinstance(e, subprocess.TimeoutExpired):
-            raise AssertionError(f"{' '.join(cmd)} did not finish within {timeout} s"
-                                 + (f"; it had got to:\n{explain()}" if explain else "")) from None
         raise
     assert p.returncode == 0, text
     return text

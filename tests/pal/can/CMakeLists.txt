@@ -22,6 +22,8 @@ set_tests_properties(pal_can.vcan.socketcan_backend PROPERTIES LABELS vcan TIMEO
 
 # pytest files: one CTest test per test function, each in its own namespace or guest.
 function(can_pytest file label runner_args)
+  # A test function added to the file is a new CTest test: configure again when it changes.
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${can_tests}/${file})
   file(STRINGS ${can_tests}/${file} defs REGEX "^def test_")
   foreach(def ${defs})
     string(REGEX REPLACE "^def (test_[a-zA-Z0-9_]+).*" "\\1" fn "${def}")

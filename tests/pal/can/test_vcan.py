@@ -156,3 +156,22 @@ def test_vcan1_is_a_separate_bus(canbus):
         assert dump.line(timeout=5) == "  vcan1  222   [1]  22"
     finally:
         dump.stop()
+
+
+def test_lcm_gets_the_receive_buffer_it_asks_for():
+    """LCM asks for a 4 MB receive buffer (recv_buf_size in the launcher's URL); the kernel
+    grants at most net.core.rmem_max (and doubles it). User-mode Linux's own default is 208 KB,
+    where a burst of camera frames overflows: vcan-run raises the guest's limit to the host's
+    and at least 4 MB. Natively the host's limit stands."""
+    asked = 4 * 1024 * 1024
+    uml = "User Mode Linux" in Path("/proc/cpuinfo").read_text()
+    rmem_max = int(Path("/proc/sys/net/core/rmem_max").read_text())
+    if uml:
+        assert rmem_max >= asked
+        assert int(Path("/proc/sys/net/core/wmem_max").read_text()) >= asked
+    s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+    try:
+        s.setsockopt(socket.SOL_SOCKET, socket.SO_RCVBUF, asked)
+        assert s.getsockopt(socket.SOL_SOCKET, socket.SO_RCVBUF) == 2 * min(asked, rmem_max)
+    finally:
+        s.close()

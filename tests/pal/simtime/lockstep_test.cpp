@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <fmt/format.h>
 #include <thread>
 
 #include "pal/simtime/lockstep.hpp"
@@ -98,6 +99,10 @@ TEST(Lockstep, ASilentParticipantIsDroppedAndTheRunGoesOn) {
   EXPECT_LT(waited, 2.0);
   ASSERT_EQ(c.dropped(), std::vector<std::string>{"hung"});
   EXPECT_GE(c.resends(), 1);
+  // Every resend waited for the hung one, none for the one that answered.
+  ASSERT_EQ(c.late().size(), 1u);
+  EXPECT_EQ(c.late().at("hung"), c.resends());
+  EXPECT_EQ(c.late_summary(), fmt::format("hung {}", c.resends()));
   ASSERT_TRUE(c.tick(tick_msg(2), [] { return false; }));
   EXPECT_EQ(ok.part.last_tick(), 2);
 }

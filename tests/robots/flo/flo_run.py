@@ -24,7 +24,9 @@ def launch(out, duration, can="udpmc", scenario=LAB, extra=(), timeout=600, pope
            "--quiet"] + list(extra)
     if popen:
         return subprocess.Popen(cmd, cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-    run_whole(cmd, ROOT, timeout, explain=lambda: lcmlog.where_it_got(out))
+    # Given up early when the pace so far cannot end in time (the sim's log says who it waited for).
+    run_whole(cmd, ROOT, timeout, explain=lambda: lcmlog.where_it_got(out),
+              give_up=lcmlog.pace_give_up(out, duration, timeout))
     return report(out)
 
 

@@ -29,9 +29,12 @@ add_test(NAME joh_stack.vcan
 # beside them; under heavy load this run went past 5 wall s per sim s and hit its then 780 s
 # subprocess timeout, and on a slow day (2026-12-21: the benchmarks 1.5-2.5x slower) it made
 # 2.9 wall s per sim s, 596 s for the whole test; 948 s in a fresh clone's suite on
-# 2026-12-22): flo_stack.vcan takes the same lock.
+# 2026-12-22): flo_stack.vcan takes the same lock. 90 sim s since 2026-12-24 (180 before): a CI
+# run made 18-20 wall s a sim second from the start (its first 105 sim s in 2000 s) while
+# flo_stack.vcan kept its usual pace; at that pace 90 s still ends within the test's 2000 s, and
+# the test gives up early (naming the pace) when even that cannot be. Here: 111 s for the test.
 set_tests_properties(joh_stack.vcan PROPERTIES LABELS vcan TIMEOUT 2300 RESOURCE_LOCK user_mode_linux
-  ENVIRONMENT "CLEANING_BUILD_DIR=${CMAKE_BINARY_DIR};JOH_VCAN_DURATION=180;PYTHONDONTWRITEBYTECODE=1")
+  ENVIRONMENT "CLEANING_BUILD_DIR=${CMAKE_BINARY_DIR};JOH_VCAN_DURATION=90;PYTHONDONTWRITEBYTECODE=1")
 cleaning_mission_tests(joh_stack.vcan)
 
 # report.json's robots.joh figures (scripts/lib/joh_report.py) on a run.lcmlog written by

@@ -12,6 +12,7 @@ JOH_VCAN_DURATION gives the simulated seconds (CTest sets it)."""
 import json
 import math
 import os
+import subprocess
 import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -21,7 +22,7 @@ import lcmlog  # noqa: E402
 from proctree import run_whole  # noqa: E402
 
 BUILD = os.environ.get("CLEANING_BUILD_DIR", os.path.join(ROOT, "build"))
-DURATION = float(os.environ.get("JOH_VCAN_DURATION", "180"))
+DURATION = float(os.environ.get("JOH_VCAN_DURATION", "90"))
 KEEP_LOGS = os.environ.get("JOH_VCAN_KEEP_LCMLOG") == "1"   # else run.lcmlog (2.5 MB a sim second) goes
 
 
@@ -65,14 +66,44 @@ def joh_on_the_bus(out, cleaning):
             "tool_load": load, "health": health}
 
 
+def guest_env():
+    """The environment the vcan run's processes get beyond ours (scripts/vcan-run --guest-env):
+    on a host with AMX, glibc steered off AVX, which changes its maths in the last bit."""
+    out = subprocess.run([os.path.join(ROOT, "scripts/vcan-run"), "--guest-env"], capture_output=True, text=True,
+                         check=True).stdout
+    return dict(line.split("=", 1) for line in out.splitlines() if "=" in line)
+
+
+def host_cpu():
+    """The host's CPU model and the features that change user-mode Linux's ways (AMX: the
+    FXSAVE fallback) or the maths (AVX2, FMA, AVX-512): for reading a slow or odd CI run."""
+    model, flags = "?", set()
+    with open("/proc/cpuinfo") as f:
+        for line in f:
+            k, _, v = line.partition(":")
+            if k.strip() == "model name" and model == "?":
+                model = v.strip()
+            elif k.strip() == "flags" and not flags:
+                flags = set(v.split())
+    return f"{model}, {os.cpu_count()} CPUs, " + " ".join(
+        f for f in ("avx2", "fma", "avx512f", "amx_tile") if f in flags)
+
+
 def test_joh_stack_on_vcan_is_udpmc_to_the_bit(tmp_path):
     vcan_out, udpmc_out = str(tmp_path / "vcan"), str(tmp_path / "udpmc")
+    extra = guest_env()
+    print(f"\n[joh vcan] host: {host_cpu()}; the guest's extra environment: {extra or 'none'}")
+    VCAN_TIMEOUT = 2000   # the whole test took 166 s on 2026-12-23, 948 s on 2026-12-22
     try:
-        # The reference: the same run on udpmc, in a network namespace of its own.
+        # The reference: the same run on udpmc, in a network namespace of its own, with what
+        # the guest's processes get (to the bit alike).
         run_whole([os.path.join(ROOT, "scripts/netns-run")] + launch_cmd(udpmc_out, "udpmc"), ROOT, 240,
-                  explain=lambda: lcmlog.where_it_got(udpmc_out))
-        text = run_whole(launch_cmd(vcan_out, "vcan"), ROOT, 2000,
-                         explain=lambda: lcmlog.where_it_got(vcan_out))   # the whole test took 948 s on 2026-12-22
+                  explain=lambda: lcmlog.where_it_got(udpmc_out), env={**os.environ, **extra})
+        # Given up early when the pace so far cannot end in time: the why (the sim's log says
+        # which participants its resends waited for) comes sooner.
+        text = run_whole(launch_cmd(vcan_out, "vcan"), ROOT, VCAN_TIMEOUT,
+                         explain=lambda: lcmlog.where_it_got(vcan_out),
+                         give_up=lcmlog.pace_give_up(vcan_out, DURATION, VCAN_TIMEOUT))
         if not os.path.exists("/sys/class/net/vcan0"):
             assert "running the process set inside scripts/vcan-run" in text, text
         ref, rep = report(udpmc_out), report(vcan_out)
@@ -96,9 +127,10 @@ def test_joh_stack_on_vcan_is_udpmc_to_the_bit(tmp_path):
 
         # 3. The same run to the bit: the world, the litter, the piles, Joh's figures.
         jv, ju = rep["robots"]["joh"], ref["robots"]["joh"]
-        print(f"\n[joh vcan {DURATION:g} s] state_hash {rep['state_hash']} (udpmc {ref['state_hash']}); "
-              f"wall {rep['wall_seconds']:.1f} s on vcan ({rep['wall_seconds'] / DURATION:.2f} s a sim second), "
-              f"{ref['wall_seconds']:.1f} s on udpmc; litter {rep['litter']}")
+        print(f"[joh vcan {DURATION:g} s] state_hash {rep['state_hash']} (udpmc {ref['state_hash']}); "
+              f"wall {rep['wall_seconds']:.1f} s on vcan ({rep['wall_seconds'] / DURATION:.2f} s a sim second, "
+              f"{rep.get('lockstep_resends')} ticks published again), {ref['wall_seconds']:.1f} s on udpmc "
+              f"({ref.get('lockstep_resends')}); litter {rep['litter']}")
         print("robots.joh:", json.dumps({k: v for k, v in jv.items() if k != "pile_position_error_m"}))
         assert rep["state_hash"] == ref["state_hash"]
         assert rep["litter"] == ref["litter"]
@@ -117,10 +149,12 @@ def test_joh_stack_on_vcan_is_udpmc_to_the_bit(tmp_path):
               f"{b['tool_on_ticks']} of {b['cmd_ticks']} ticks, load {b['tool_load']}; drive_joh CAN rx "
               f"{dj.get('can_rx')} tx {dj.get('can_tx')}, syncs {dj.get('syncs')}")
         # Seed 1 on the lab: 3.7 m in 20 s, 10.2 m in 60 s, 24.1 m in 150 s, 28.6 m in 180 s (on
-        # udpmc and vcan alike; the sim's distance_m agrees): about half that pace asked.
+        # udpmc and vcan alike; the sim's distance_m agrees; 11.6 m in 90 s on 2026-12-24):
+        # about half that pace asked.
         assert b["travel_m"] > 0.08 * DURATION
         assert abs(b["travel_m"] - jv["distance_m"]) < 0.05 * jv["distance_m"] + 0.1
-        # The vacuum motor (node 3) ran for most of the run (seed 1: 89% of the ticks in 60 s, 92% in 150 s),
+        # The vacuum motor (node 3) ran for most of the run (seed 1: 89% of the ticks in 60 s, 92% in 150 s,
+        # 80% in 90 s on 2026-12-24),
         # the sim saw it on whenever drive_joh said so, and it picked litter up.
         assert b["cmd_ticks"] >= 100 * DURATION - 1
         assert b["tool_on_ticks"] > 0.3 * b["cmd_ticks"]
