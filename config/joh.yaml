@@ -94,6 +94,11 @@ turn_guard:                       # turning sweeps the box's corners (steer.hpp 
   margin_m: 0.05
   speed_m_s: 0.1                  # straight away from what is beside Joh first
   away_half_width_m: 0.2          # the box's half width and 2 cm: moving along the axis, an echo beside beyond this passes
+  person_s: 8.0                   # this long after someone walked at Joh (the dodge's approach), the turns of Vacuum and
+                                  # BumpReflex are guarded too: people give way and stand beside Joh, and its reflex turned
+                                  # into them. Team seeds 1-12, 900 s lockstep, with 8 against 0: Joh's collisions with
+                                  # people 14 against 43, furniture 11 against 12, the book 24 against 32; bumps 114 against
+                                  # 153; litter removed 0.563 against 0.502 (paired +0.061, SE 0.021). 0: off
 dodge:                            # people walk their paths and do not avoid Joh
   range_m: 0.9                    # an echo this near...
   closing_m_s: 0.3                # ...closing this fast (after Joh's own motion)

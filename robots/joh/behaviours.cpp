@@ -142,8 +142,9 @@ class VacuumCm final : public abba::CompetenceModule {
   void activate(CmContext&) override { pid_.reset(); }
   CmStatus iterate(CmContext&) override {
     // Its servo turns to litter by walls and furniture, where the guard held it off the litter
-    // (the team vacuumed 0.29 of the lab's litter on seeds 1-3 with it, 0.39 without).
-    bb_.cmd.guard_turn = false;
+    // (the team vacuumed 0.29 of the lab's litter on seeds 1-3 with it, 0.39 without); but
+    // not into someone who has just walked up.
+    bb_.cmd.guard_turn = bb_.person_lately();
     const auto& c = bb_.cfg;
     bb_.cmd.tool = c.vacuum_rad_s;
     const LitterTarget* t = bb_.per.target();
@@ -187,8 +188,9 @@ class BumpReflexCm final : public abba::CompetenceModule {
     dir_ = a > 0 ? -1.0 : 1.0;  // turn away from the contact
   }
   CmStatus iterate(CmContext&) override {
-    // A reflex on a contact already made: it turns as it must.
-    bb_.cmd.guard_turn = false;
+    // A reflex on a contact already made: it turns as it must, but not into someone who has
+    // just walked up (it moves straight away from them first).
+    bb_.cmd.guard_turn = bb_.person_lately();
     const auto& c = bb_.cfg;
     const double dt = bb_.s.t - start_;
     bb_.cmd.tool = 0;

@@ -55,6 +55,8 @@ struct Blackboard {
   // Something (a person) coming at Joh: from consecutive sonar scans, less Joh's own motion.
   SonarScan last_scan;
   double last_approach_t = -1e9, approach_angle = 0;
+  // Someone came at Joh within turn_guard.person_s (JohConfig::turn_person_s).
+  bool person_lately() const { return cfg.turn_person_s > 0 && s.t - last_approach_t < cfg.turn_person_s; }
   int64_t dodges = 0;
   double v = 0;            // body speed from odometry, m/s
   int64_t stuck_events = 0;

@@ -74,6 +74,7 @@ JohConfig JohConfig::load(pal::Params& p) {
   c.turn_margin_m = p.get<double>("turn_guard.margin_m", c.turn_margin_m);
   c.turn_away_speed = p.get<double>("turn_guard.speed_m_s", c.turn_away_speed);
   c.turn_away_half_width = p.get<double>("turn_guard.away_half_width_m", c.turn_away_half_width);
+  c.turn_person_s = p.get<double>("turn_guard.person_s", c.turn_person_s);
   c.flo_seen_hold_s = p.get<double>("flo.seen_hold_s", c.flo_seen_hold_s);
   c.flo_known_s = p.get<double>("flo.known_s", c.flo_known_s);
   c.flo_look_s = p.get<double>("flo.look_s", c.flo_look_s);

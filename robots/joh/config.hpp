@@ -87,6 +87,10 @@ struct JohConfig {
   double turn_margin_m = 0.05;
   double turn_away_speed = 0.1;     // m/s
   double turn_away_half_width = 0.2;  // m: the box's (0.18) and a margin: along the axis, what is beside beyond this passes
+  // Someone walked at Joh (the dodge's approach) this recently: they may stand beside it
+  // (people give way and wait), so even the turns of the CMs that clear Command::guard_turn
+  // for furniture (Vacuum, BumpReflex) are guarded. 0: off.
+  double turn_person_s = 0.0;
   // Flo.
   double flo_seen_hold_s = 2.5;     // FloInView held this long after a visible pose (frame time)
   double flo_known_s = 30.0;        // a pose of Flo this recent is where Joh looks for it

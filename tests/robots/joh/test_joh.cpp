@@ -608,6 +608,49 @@ TEST_F(JohNetwork, TheTurnGuardHoldsWandersTurnsButNotTheBumpReflexs) {
   EXPECT_EQ(brain_.blackboard().turns_held, held_wandering);
 }
 
+class JohNetworkPersonGuard : public JohNetwork {
+ protected:
+  JohNetworkPersonGuard() : JohNetwork(with_person_s(8.0)) {}
+  static JohConfig with_person_s(double s) {
+    JohConfig c = config();
+    c.turn_person_s = s;
+    return c;
+  }
+};
+
+TEST_F(JohNetworkPersonGuard, TheBumpReflexsTurnIsGuardedJustAfterSomeoneWalkedUp) {
+  vision(s_.utime);
+  s_.sonar.valid = true;
+  s_.sonar.angle = {0, M_PI / 4, M_PI / 2, 3 * M_PI / 4, M_PI, 5 * M_PI / 4, 3 * M_PI / 2, 7 * M_PI / 4};
+  s_.sonar.range.assign(8, 3.0);
+  s_.sonar.max_range = 3.0;
+  EXPECT_EQ(run(20), "Wander");
+  // Someone walks at Joh's left side at 0.6 m/s and stops 5 cm from the sonar ring, beside
+  // the axle: a turn either way would swing a corner of the box into them.
+  for (double r = 0.9; r > 0.05; r -= 0.06) {
+    s_.sonar.range[2] = r;
+    s_.sonar.utime = s_.utime + 1;
+    run(10);
+  }
+  s_.sonar.range[2] = 0.05;
+  EXPECT_GE(brain_.blackboard().dodges, 1);
+  EXPECT_TRUE(brain_.blackboard().person_lately());
+  // A bump now: the reflex backs off, then would turn on the spot; beside someone who has just
+  // walked up, the turn waits (moving straight away instead).
+  const int64_t before = brain_.blackboard().turns_held;
+  EXPECT_EQ(run(150, true), "BumpReflex");
+  EXPECT_GT(brain_.blackboard().turns_held, before);
+  EXPECT_EQ(cmd_.w, 0.0);
+  // turn_guard.person_s later, the same echo (standing still since) is furniture to the
+  // reflex again: its turn is not held.
+  run(800);
+  EXPECT_FALSE(brain_.blackboard().person_lately());
+  const int64_t later = brain_.blackboard().turns_held;
+  EXPECT_EQ(run(150, true), "BumpReflex");
+  EXPECT_NE(cmd_.w, 0.0);
+  EXPECT_EQ(brain_.blackboard().turns_held, later);
+}
+
 TEST_F(JohNetwork, DodgesSomeoneWalkingAtItFromBehind) {
   vision(s_.utime);
   s_.sonar.valid = true;
