@@ -27,9 +27,13 @@ def last_sim_clock(out):
             if len(h) < 28:
                 break
             _, _, _, cl, dl = struct.unpack(">Iqqii", h)
+            if cl < 0 or dl < 0:
+                break
             ch = f.read(cl)
             if ch == b"SIM_CLOCK" and dl >= 24:
                 body = f.read(dl)
+                if len(body) < 24:   # the event being written as we read
+                    break
                 last = struct.unpack(">q", body[16:24])[0] * 1e-6  # after the fingerprint and tick
             else:
                 f.seek(dl, 1)
