@@ -98,7 +98,9 @@ turn_guard:                       # turning sweeps the box's corners (steer.hpp 
                                   # BumpReflex are guarded too: people give way and stand beside Joh, and its reflex turned
                                   # into them. Team seeds 1-12, 900 s lockstep, with 8 against 0: Joh's collisions with
                                   # people 14 against 43, furniture 11 against 12, the book 24 against 32; bumps 114 against
-                                  # 153; litter removed 0.563 against 0.502 (paired +0.061, SE 0.021). 0: off
+                                  # 153; litter removed 0.563 against 0.502 (paired +0.061, SE 0.021). 20 s on the same
+                                  # seeds: people 7, furniture 19, the book 22, removed 0.523 (paired -0.040 against 8,
+                                  # SE 0.036): fewer people struck, more furniture, no gain. 0: off
 dodge:                            # people walk their paths and do not avoid Joh
   range_m: 0.9                    # an echo this near...
   closing_m_s: 0.3                # ...closing this fast (after Joh's own motion)
