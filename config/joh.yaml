@@ -104,6 +104,14 @@ turn_guard:                       # turning sweeps the box's corners (steer.hpp 
 dodge:                            # people walk their paths and do not avoid Joh
   range_m: 0.9                    # an echo this near...
   closing_m_s: 0.3                # ...closing this fast (after Joh's own motion)
+  scans: 2                        # ...in this many sonar scans running (10 a second). A beam swept along a face, or onto
+                                  # its edge, closes in one or two (Dodge is 80-160 s of a run, a fifth of it with nobody
+                                  # within 1.5 m). With 3, team seeds 1-12: Dodge 701 s against 1332, litter removed 0.588
+                                  # against 0.563 (paired +0.025, SE 0.042), the book 3 against 24, other furniture 9
+                                  # against 11, but people 25 against 14: the later dodge is too late for someone walking
+  near_m: 0.0                     # an echo nearer than this needs near_scans only (0: no such rule). 0.6 with scans 3 and
+  near_scans: 2                   # near_scans 2, team seeds 1-12: removed 0.530 (paired -0.034, SE 0.051), people 21,
+                                  # other furniture 14, the book 17
   hold_s: 1.8
 flo:
   seen_hold_s: 2.5
@@ -139,6 +147,16 @@ pile:
   search_s: 10.0
   expire_s: 180.0
   done_m: 0.5
+  refine:                         # a target seen near a pile's estimate is that pile: the estimate moves to it (the report is
+                                  # 0.05-0.5 m off; a dodge cut the servo short, and the blind pass missed the pile by 0.2 m)
+    hits: 0                       # seen in this many frames (0: never). Off: with 3, team seeds 1-10 vacuumed 0.530 against
+                                  # 0.550 (paired -0.020, SE 0.028); the wrong litter is taken for the pile often enough to
+                                  # lose what the right one wins
+    near_m: 0.6                   # within this of where the estimate was placed (from Flo's reckoned pose; a place)
+    near_seen_m: 0.3              # ...of a pile seen made (its error: 0.03-0.33 m; team seed 1's first moved 0.47 m, to litter
+                                  # by Flo, which Joh then drove over and took the pile for done)
+    before_s: 5.0                 # first seen no earlier than this before the report (litter seen there before was there
+                                  # before: a particle 0.47 m off a pile seen made, driven over, ended the look for the pile)
   look_back:                      # a pile just driven over is looked at again (one pass misses what lay beside the track)
     hits: 3                       # a target seen in this many frames is a pile (0: never look back)
     near_m: 0.6                   # not again within this...

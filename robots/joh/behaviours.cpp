@@ -151,8 +151,10 @@ class VacuumCm final : public abba::CompetenceModule {
     if (!t) return CmStatus::Finished;
     const Point b = to_local(bb_.per.pose(), t->p);
     if (b.x < -c.vacuum_pass_m || (b.x < 0.0 && std::abs(b.y) > 0.3)) {
-      // Driven over it (or past it): done. Near an announced pile, that pile is done.
-      if (PileEstimate* p = bb_.per.pile(); p && distance(p->p, t->p) < c.pile_done_m + 0.5)
+      // Driven over it (or past it): done. Near an announced pile, that pile is done; once the
+      // camera has placed the pile (sighted), only the litter there is it (seed 7: a particle
+      // 0.7 m off, driven over, ended the look for a pile of 76 beside it).
+      if (PileEstimate* p = bb_.per.pile(); p && distance(p->p, t->p) < c.pile_done_m + (p->sighted ? 0.0 : 0.5))
         bb_.per.pile_finished(p->id, true);
       if (c.look_back_hits > 0 && t->hits >= c.look_back_hits) bb_.per.look_back_at(t->p);
       if (t->max_hits >= c.places.min_hits) bb_.per.pile_taken(t->p);

@@ -51,21 +51,25 @@ void Brain::detect_approach() {
   if (b.last_scan.valid && sc.range.size() == b.last_scan.range.size() && sc.utime > b.last_scan.utime &&
       turn < 0.03) {
     const double dt = static_cast<double>(sc.utime - b.last_scan.utime) * 1e-6;
-    double best = 0;
+    double best = 0, nearest = 1e9;
     for (std::size_t i = 0; i < sc.range.size(); ++i) {
       if (sc.range[i] > b.cfg.approach_range_m || b.last_scan.range[i] >= b.last_scan.max_range - 1e-3) continue;
       // Closing speed of the echo, less what Joh's own travel explains.
       const double closing = (b.last_scan.range[i] - sc.range[i]) / dt - b.v * std::cos(sc.angle[i]);
       if (closing > b.cfg.approach_speed && closing > best) best = closing, b.approach_angle = sc.angle[i];
+      if (closing > b.cfg.approach_speed) nearest = std::min(nearest, static_cast<double>(sc.range[i]));
     }
-    // Closing in two scans running: one jump of a noisy echo is not someone walking.
-    if (best > 0 && closing_before_) {
+    // Closing in dodge.scans scans running: one jump of a noisy echo, or a beam swept along
+    // a face, is not someone walking; nearer than dodge.near_m, dodge.near_scans do (there is
+    // no time for more).
+    closing_scans_ = best > 0 ? closing_scans_ + 1 : 0;
+    const int need = nearest < b.cfg.approach_near_m ? std::min(b.cfg.approach_near_scans, b.cfg.approach_scans) : b.cfg.approach_scans;
+    if (closing_scans_ >= need) {
       if (b.s.t - b.last_approach_t > b.cfg.dodge_hold_s) ++b.dodges;
       b.last_approach_t = b.s.t;
     }
-    closing_before_ = best > 0;
   } else {
-    closing_before_ = false;
+    closing_scans_ = 0;
   }
   b.last_scan = sc;
 }

@@ -38,7 +38,7 @@ class Brain {
   void detect_stuck();
   void detect_approach();
   double last_t_ = 0, scan_theta_ = 0;
-  bool closing_before_ = false;
+  int closing_scans_ = 0;  // scans in a row with an echo closing (detect_approach)
   Pose last_odo_;
   bool have_last_ = false;
   double last_track_request_ = -1e9;

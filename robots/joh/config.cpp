@@ -69,6 +69,9 @@ JohConfig JohConfig::load(pal::Params& p) {
   c.stuck_hold_s = p.get<double>("stuck.hold_s", c.stuck_hold_s);
   c.approach_range_m = p.get<double>("dodge.range_m", c.approach_range_m);
   c.approach_speed = p.get<double>("dodge.closing_m_s", c.approach_speed);
+  c.approach_scans = p.get<int>("dodge.scans", c.approach_scans);
+  c.approach_near_m = p.get<double>("dodge.near_m", c.approach_near_m);
+  c.approach_near_scans = p.get<int>("dodge.near_scans", c.approach_near_scans);
   c.dodge_hold_s = p.get<double>("dodge.hold_s", c.dodge_hold_s);
   c.turn_corner_m = p.get<double>("turn_guard.corner_m", c.turn_corner_m);
   c.turn_margin_m = p.get<double>("turn_guard.margin_m", c.turn_margin_m);
@@ -108,6 +111,10 @@ JohConfig JohConfig::load(pal::Params& p) {
   c.pile_search_s = p.get<double>("pile.search_s", c.pile_search_s);
   c.pile_expire_s = p.get<double>("pile.expire_s", c.pile_expire_s);
   c.pile_done_m = p.get<double>("pile.done_m", c.pile_done_m);
+  c.pile_refine_hits = p.get<int>("pile.refine.hits", c.pile_refine_hits);
+  c.pile_refine_m = p.get<double>("pile.refine.near_m", c.pile_refine_m);
+  c.pile_refine_seen_m = p.get<double>("pile.refine.near_seen_m", c.pile_refine_seen_m);
+  c.pile_refine_before_s = p.get<double>("pile.refine.before_s", c.pile_refine_before_s);
   c.places.on = p.get<bool>("places.on", c.places.on);
   c.places.merge_m = p.get<double>("places.merge_m", c.places.merge_m);
   c.places.revisit_s = p.get<double>("places.revisit_s", c.places.revisit_s);
@@ -119,11 +126,17 @@ JohConfig JohConfig::load(pal::Params& p) {
   for (const char* k : {"steer.speed_m_s", "steer.half_width_m", "vacuum.speed_m_s", "litter.merge_m", "radio.retry_s",
                         "vision.stale_s", "bump.hold_s", "look.cell_m", "look.extent_m", "look.replan_s", "bump.turn_s",
                         "pile.back_off_m_s", "pile.look_back.view_m", "places.merge_m", "places.revisit_s",
-                        "places.expire_s", "flo.reckon.spell_s", "flo.reckon.max_age_s", "flo.reckon.max_gap_s"})
+                        "places.expire_s", "pile.refine.near_m", "pile.refine.near_seen_m", "flo.reckon.spell_s", "flo.reckon.max_age_s", "flo.reckon.max_gap_s"})
     if (p.has(k)) p.get_positive(k, 1.0);
   if (c.litter_miss_every_s < 0)
     throw pal::Error("{}: key 'litter.miss_every_s': must be >= 0, got {}", p.where("litter.miss_every_s"),
                      c.litter_miss_every_s);
+  if (c.approach_near_scans < 1)
+    throw pal::Error("{}: key 'dodge.near_scans': must be >= 1, got {}", p.where("dodge.near_scans"), c.approach_near_scans);
+  if (c.approach_scans < 1)
+    throw pal::Error("{}: key 'dodge.scans': must be >= 1, got {}", p.where("dodge.scans"), c.approach_scans);
+  if (c.pile_refine_hits < 0)
+    throw pal::Error("{}: key 'pile.refine.hits': must be >= 0, got {}", p.where("pile.refine.hits"), c.pile_refine_hits);
   if (c.places.max_misses < 1)
     throw pal::Error("{}: key 'places.max_misses': must be >= 1, got {}", p.where("places.max_misses"), c.places.max_misses);
   return c;

@@ -80,6 +80,9 @@ struct JohConfig {
   double stuck_hold_s = 3.0;        // the escape (back off, turn) lasts this long
   double approach_range_m = 0.9;    // an echo this near, closing faster than approach_speed
   double approach_speed = 0.3;      // m/s (after Joh's own motion): someone walking at Joh
+  int approach_scans = 2;           // ...in this many sonar scans running
+  double approach_near_m = 0.0;     // ...or, an echo nearer than this, in approach_near_scans (0: no such rule)
+  int approach_near_scans = 2;
   double dodge_hold_s = 1.8;        // Dodge moves away this long
   // A turn sweeps the box's corners out to corner_m from the centre: with an echo beside
   // Joh within that (and the margin), it first moves straight away (turn_guard, steer.hpp).
@@ -117,6 +120,12 @@ struct JohConfig {
   double pile_search_s = 10.0;      // at the pile: look, then sweep; then a blind pass
   double pile_expire_s = 180.0;
   double pile_done_m = 0.5;         // a vacuumed target this close to a pile estimate finishes it
+  int pile_refine_hits = 3;         // a target seen in this many frames near a pile's estimate is that pile: the
+                                    // estimate moves to it (0: never)
+  double pile_refine_m = 0.8;       // ...near: within this of where the estimate was first placed (reckoned, a place)
+  double pile_refine_seen_m = 0.3;  // ...for a pile seen made
+  double pile_refine_before_s = 5.0;  // ...and first seen no earlier than this before the report (Flo leaves the
+                                      // pile ~3 s before it)
   PilePlacesConfig places;          // where piles were found, looked at again (pile_places.hpp)
   double track_resend_s = 3.0;      // no VISION_FLO this long while vision is up: ask again
   robots::RetryConfig radio;

@@ -31,6 +31,7 @@ int main(int argc, char** argv) {
   robots::ReliableReceiver receiver("joh");
   joh::Sensors sensors;
   std::string last_active;
+  int64_t sightings = 0;     // pile estimates placed by the camera, logged when it changes
   int64_t place_events = 0;  // pile places learnt + looks + forgotten, logged when it changes
   return m.run(argc, argv, [&](pal::Unit& u) {
     const double rate = u.params().get<double>("control_hz", 100.0);
@@ -84,6 +85,7 @@ int main(int argc, char** argv) {
     c("stuck_events", [&] { return static_cast<double>(brain->blackboard().stuck_events); });
     c("turns_held", [&] { return static_cast<double>(brain->blackboard().turns_held); });
     c("look_backs", [&per] { return static_cast<double>(per.look_backs); });
+    c("piles_sighted", [&per] { return static_cast<double>(per.piles_sighted); });
     c("pile_places_learnt", [&per] { return static_cast<double>(per.pile_places().learnt); });
     c("pile_places_forgotten", [&per] { return static_cast<double>(per.pile_places().forgotten); });
     c("pile_place_revisits", [&per] { return static_cast<double>(per.pile_places().revisits); });
@@ -107,6 +109,11 @@ int main(int argc, char** argv) {
         place_events = pp.learnt + pp.revisits + pp.forgotten;
         spdlog::info("joh: t={:.2f} pile places: {} known, {} learnt, {} looks, {} forgotten", sensors.t, pp.places().size(),
                      pp.learnt, pp.revisits, pp.forgotten);
+      }
+      if (const auto& per = brain->perception(); per.piles_sighted != sightings) {
+        sightings = per.piles_sighted;
+        spdlog::info("joh: t={:.2f} pile {} in view: its estimate moved {:.2f} m to where the camera sees it", sensors.t,
+                     per.last_sighting.first, per.last_sighting.second);
       }
       if (brain->active() != last_active) {
         last_active = brain->active();

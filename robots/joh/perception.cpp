@@ -112,6 +112,38 @@ void Perception::on_litter(const cleaning::litter_seen_t& m, double now_s) {
     }
     t.hits = std::max(0, t.hits - 2), t.last_seen -= 0.5;
   }
+  refine_piles();
+}
+
+void Perception::refine_piles() {
+  // A pile Joh is on its way to, once the camera has it: its estimate (a report placed with
+  // Flo's pose seen or reckoned, or a place) moves to where the camera sees it, so that a
+  // servo cut short comes back to it and the blind pass goes over it (seed 7: a pile of 76
+  // passed 0.2 m beside, its report 0.28 m off). Only litter first seen after the pile was
+  // made, near where the estimate was placed (nearer for a pile seen made, good to 0.05-0.3 m),
+  // and of that the target seen in most frames (a pile shows in more than a particle). Off in
+  // config/joh.yaml: litter beside a pile is taken for it often enough to lose what it wins.
+  if (cfg_.pile_refine_hits <= 0) return;
+  for (auto& p : piles_) {
+    if (p.done || p.look_back) continue;
+    const LitterTarget* best = nullptr;
+    for (const auto& t : targets_) {
+      const double near = p.reckoned || p.place ? cfg_.pile_refine_m : cfg_.pile_refine_seen_m;
+      if (t.max_hits < cfg_.pile_refine_hits || distance(t.p, p.placed_p) >= near) continue;
+      if (t.first_seen < p.announced_t - cfg_.pile_refine_before_s) continue;
+      if (!best || t.max_hits > best->max_hits ||
+          (t.max_hits == best->max_hits && distance(t.p, p.placed_p) < distance(best->p, p.placed_p)))
+        best = &t;
+    }
+    if (!best || best->max_hits < p.sighted) continue;
+    if (p.sighted == 0) ++piles_sighted, last_sighting = {p.id, distance(best->p, p.placed_p)};
+    p.p = best->p, p.sighted = best->max_hits;
+  }
+}
+
+void Perception::add_pile(PileEstimate e) {
+  e.placed_p = e.p;
+  piles_.push_back(e);
 }
 
 void Perception::on_flo(const cleaning::flo_pose_t& m, double now_s) {
@@ -226,7 +258,7 @@ void Perception::place(const PendingReport& r) {
   }
   PileEstimate e{next_pile_++, place_pile(*flo, r.pile_in_flo), r.t, now_, false};
   e.reckoned = !seen;
-  piles_.push_back(e);
+  add_pile(e);
   new_piles_.push_back(e);
   ++(seen ? piles_placed : piles_reckoned);
 }
@@ -256,7 +288,7 @@ void Perception::update(double now_s) {
     if (const auto pl = places_.take_due({pose_.x, pose_.y}, now_s)) {
       PileEstimate e{next_pile_++, pl->p, now_s, now_s, false};
       e.place = pl->id;
-      piles_.push_back(e);
+      add_pile(e);
     }
   targets_.erase(std::remove_if(targets_.begin(), targets_.end(),
                                 [&](const LitterTarget& t) {
@@ -370,7 +402,7 @@ void Perception::pile_taken(const Point& p) { places_.found(p, now_); }
 void Perception::look_back_at(const Point& p) {
   for (const auto& e : piles_)
     if (e.look_back && distance(e.p, p) < cfg_.look_back_m && now_ - e.placed_t < cfg_.look_back_every_s) return;
-  piles_.push_back({next_pile_++, p, now_, now_, false, true});
+  add_pile({next_pile_++, p, now_, now_, false, true});
   ++look_backs;
 }
 

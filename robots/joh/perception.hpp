@@ -47,6 +47,8 @@ struct PileEstimate {
   bool backing = false;    // a look back: GoToPile is backing off to look_back_view_m (not AtPile meanwhile)
   int place = 0;           // not Flo's report: a look at a place where Joh found a pile before (pile_places.hpp)
   bool reckoned = false;   // Flo's report placed with Flo's reckoned pose (Joh did not see Flo then)
+  Point placed_p{};        // where it was first placed (p moves to the pile once the camera sees it)
+  int sighted = 0;         // the frames of the target p was moved to (0: not seen yet)
 };
 
 struct PendingReport {
@@ -119,11 +121,17 @@ class Perception {
   int64_t dumps_announced = 0, piles_announced = 0, piles_placed = 0, piles_unplaced = 0, piles_claimed = 0,
           piles_abandoned = 0, litter_msgs = 0, free_space_msgs = 0, flo_msgs = 0, flo_visible_msgs = 0, flo_rejected_msgs = 0,
           stale_results = 0, look_backs = 0, piles_reckoned = 0, flo_odometry_msgs = 0;
+  // Pile estimates the camera has placed (pile.refine), and the last one: its id and how far
+  // the camera's pile was from where the estimate had been placed.
+  int64_t piles_sighted = 0;
+  std::pair<int, double> last_sighting{0, 0.0};
   // New pile estimates since the last call (for publication).
   std::vector<PileEstimate> take_new_piles();
 
  private:
   void place(const PendingReport& r);
+  void add_pile(PileEstimate e);   // placed_p from p
+  void refine_piles();             // pending estimates to the targets seen near them
   const PileEstimate* pending() const;  // pile()'s choice
 
   JohConfig cfg_;

@@ -463,6 +463,78 @@ TEST(Perception, SectionTwoPileFromFlosPoseAndReport) {
   EXPECT_EQ(per.piles_unplaced, 1);
 }
 
+// A pile Joh is sent to: Flo's report places it 0.22 m off; once the camera has seen the pile
+// in pile.refine.hits frames, the estimate is where the camera sees it, and stays there when
+// the pile is out of view (a dodge took Joh away), so that GoToPile comes back to it and the
+// blind pass goes over it.
+PileEstimate refined_pile(JohConfig c, int frames, int64_t frame_us = 9'100'000) {
+  Perception per(c);
+  // Joh at (1, 0) facing +y; Flo 2 m ahead; its report puts the pile at (0.75, 2) (as above).
+  for (int k = 0; k <= 1000; ++k) per.on_odometry(k * 10'000, {1.0, 0.0, M_PI / 2});
+  per.update(10.0);
+  per.on_radio("dump_start", {}, 5'000'000, 5.0);
+  for (int k = 0; k < 20; ++k) per.on_flo(flo_seen(8'000'000 + k * 100'000, 2.0, 0.0, -M_PI / 2), 10.0);
+  per.on_radio("pile", pile_bytes(-0.25f, 0.0f), 9'900'000, 10.0);
+  per.update(13.1);
+  EXPECT_EQ(per.piles_placed, 1);
+  // A particle 1.15 m off the estimate, seen often: not the pile. The pile, 0.22 m off (within
+  // pile.refine.near_seen_m: a pile seen made): the body frame's (2.1 ahead, 0.45 left) is
+  // (0.55, 2.1) in odometry.
+  for (int k = 0; k < 6; ++k) per.on_litter(litter_at(c, 9'000'000 + k * 1000, 2.0, -0.9), 13.2);
+  for (int k = 0; k < frames; ++k) per.on_litter(litter_at(c, frame_us + k * 1000, 2.1, 0.45), 13.2);
+  per.update(13.3);
+  per.update(40.0);  // long out of view: the targets are gone, the estimate is kept
+  EXPECT_TRUE(per.targets().empty());
+  EXPECT_NE(per.pile(), nullptr);
+  return per.pile() ? *per.pile() : PileEstimate{};
+}
+
+TEST(Perception, APileSeenNearItsEstimateMovesTheEstimateToIt) {
+  JohConfig c = config();
+  ASSERT_EQ(c.pile_refine_hits, 0);  // off in config/joh.yaml (measured, not kept on)
+  c.pile_refine_hits = 3;
+  PileEstimate p = refined_pile(c, 2);  // two frames: a target, not yet the pile
+  EXPECT_NEAR(p.p.x, 0.75, 1e-6);
+  EXPECT_NEAR(p.p.y, 2.0, 1e-6);
+  EXPECT_EQ(p.sighted, 0);
+  p = refined_pile(c, 3);
+  EXPECT_NEAR(p.p.x, 0.55, 0.01);
+  EXPECT_NEAR(p.p.y, 2.1, 0.01);
+  EXPECT_EQ(p.sighted, 3);
+  EXPECT_NEAR(p.placed_p.x, 0.75, 1e-6);  // where the report put it, kept
+  // Litter Joh saw there more than pile.refine.before_s before the report was there before
+  // the pile: not it.
+  p = refined_pile(c, 5, static_cast<int64_t>((9.9 - c.pile_refine_before_s - 0.5) * 1e6));
+  EXPECT_NEAR(p.p.x, 0.75, 1e-6);
+  EXPECT_EQ(p.sighted, 0);
+  // Farther than pile.refine.near_seen_m from a pile seen made: litter beside it, not it.
+  JohConfig tight = c;
+  tight.pile_refine_seen_m = 0.2;
+  p = refined_pile(tight, 5);
+  EXPECT_EQ(p.sighted, 0);
+  c.pile_refine_hits = 0;                 // off
+  p = refined_pile(c, 5);
+  EXPECT_NEAR(p.p.x, 0.75, 1e-6);
+}
+
+TEST(JohConfigPile, ANegativeRefineCountIsNamed) {
+  std::ifstream f(source("config/joh.yaml"));
+  std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  const auto at = text.find("refine:");
+  ASSERT_NE(at, std::string::npos);
+  const auto h = text.find("hits: 0", at);
+  ASSERT_NE(h, std::string::npos);
+  text.replace(h, 7, "hits: -1");
+  pal::Params p = pal::Params::parse(text, "joh.yaml");
+  try {
+    JohConfig::load(p);
+    FAIL() << "no error";
+  } catch (const pal::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("pile.refine.hits"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("joh.yaml:"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Perception, FlosHeadingTurnedByTheSquareMarkerIsResolvedByItsTravel) {
   const JohConfig c = config();
   Perception per(c);
@@ -672,6 +744,85 @@ TEST_F(JohNetwork, DodgesSomeoneWalkingAtItFromBehind) {
   EXPECT_EQ(run(250), "Wander");
 }
 
+// dodge.scans: the echo must close in that many scans running before Joh dodges.
+JohConfig dodge_scans(int n) {
+  JohConfig c = config();
+  c.approach_scans = n;
+  return c;
+}
+class JohNetworkDodgeScans : public JohNetwork, public ::testing::WithParamInterface<int> {
+ protected:
+  JohNetworkDodgeScans() : JohNetwork(dodge_scans(GetParam())) {}
+};
+
+TEST_P(JohNetworkDodgeScans, DodgesOnceTheEchoHasClosedInThatManyScans) {
+  vision(s_.utime);
+  s_.sonar.valid = true;
+  s_.sonar.angle = {0.0, M_PI / 2, M_PI, -M_PI / 2};
+  s_.sonar.range = {3.0, 3.0, 1.2, 3.0};
+  s_.sonar.max_range = 3.0;
+  s_.sonar.utime = 1;  // a scan: the one the next is compared with
+  EXPECT_EQ(run(20), "Wander");
+  for (int k = 0; k < GetParam(); ++k) {
+    EXPECT_EQ(brain_.active(), "Wander") << "after " << k << " closing scans";
+    s_.sonar.range[2] = 0.9 - 0.06 * k;
+    s_.sonar.utime = s_.utime + 1;
+    run(10);
+  }
+  EXPECT_EQ(run(1), "Dodge");
+}
+INSTANTIATE_TEST_SUITE_P(Scans, JohNetworkDodgeScans, ::testing::Values(1, 2, 3));
+
+// dodge.near_m: an echo closing nearer than that needs only dodge.near_scans scans.
+TEST(JohNetworkDodgeNear, ANearEchoNeedsFewerScans) {
+  for (const double start : {0.85, 0.55}) {
+    JohConfig c = config();
+    c.approach_scans = 3;
+    c.approach_near_m = 0.6;
+    c.approach_near_scans = 2;
+    Brain brain(c, source("config/networks/joh.yaml"));
+    Sensors s;
+    s.motors_ready = true;
+    auto run = [&](int n) {
+      for (int k = 0; k < n; ++k) {
+        s.t += 0.01;
+        s.utime = static_cast<int64_t>(std::llround(s.t * 1e6));
+        brain.step(s);
+      }
+      return brain.active();
+    };
+    brain.perception().on_free_space(all_free(c, 0), 0.0);
+    s.sonar.valid = true;
+    s.sonar.angle = {0.0, M_PI / 2, M_PI, -M_PI / 2};
+    s.sonar.range = {3.0, 3.0, static_cast<float>(start + 0.1), 3.0};
+    s.sonar.max_range = 3.0;
+    s.sonar.utime = 1;
+    run(20);
+    for (int k = 0; k < 2; ++k) {
+      s.sonar.range[2] = static_cast<float>(start - 0.06 * k);
+      s.sonar.utime = s.utime + 1;
+      run(10);
+    }
+    // Two closing scans: a dodge for the echo that came within near_m, not for the far one.
+    EXPECT_EQ(run(1), start < 0.6 ? "Dodge" : "Wander") << "from " << start << " m";
+  }
+}
+
+TEST(JohConfigDodge, NoScansIsNamed) {
+  std::ifstream f(source("config/joh.yaml"));
+  std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  const auto at = text.find("closing_m_s: 0.3");
+  ASSERT_NE(at, std::string::npos);
+  text.insert(text.find('\n', at) + 1, "  scans: 0\n");
+  pal::Params p = pal::Params::parse(text, "joh.yaml");
+  try {
+    JohConfig::load(p);
+    FAIL() << "no error";
+  } catch (const pal::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("dodge.scans"), std::string::npos) << e.what();
+  }
+}
+
 TEST_F(JohNetwork, WanderHeadsForFloorNotSeenLately) {
   // Joh looks to its left (+y), then straight ahead (+x): the floor to its right is the
   // floor not yet seen, and Wander turns to it.
@@ -804,6 +955,65 @@ TEST_F(JohNetworkPlaces, APlaceWhereAPileWasTakenIsVisitedAgainWhenDueWithNoBlin
   EXPECT_EQ(brain_.active(), "Wander");
   ASSERT_EQ(per.pile_places().places().size(), 1u);
   EXPECT_EQ(per.pile_places().places()[0].misses, 1);
+}
+
+// Once the camera has placed a pile, driving over other litter near it does not end the
+// look for it; driving over the pile does. A place due for a look is the estimate here
+// (a report of Flo's is refined the same way: Perception.APileSeenNearItsEstimateMovesTheEstimateToIt).
+// Pile places and pile.refine on (both off in config/joh.yaml).
+JohConfig with_places_refined() {
+  JohConfig c = with_places();
+  c.pile_refine_hits = 3;
+  return c;
+}
+class JohNetworkPlacesRefined : public JohNetwork {
+ protected:
+  JohNetworkPlacesRefined() : JohNetwork(with_places_refined()) {}
+};
+
+TEST_F(JohNetworkPlacesRefined, ASightedPileIsDoneOnlyWhenItsOwnLitterIsDrivenOver) {
+  vision(s_.utime);
+  run(20);
+  auto& per = brain_.perception();
+  per.pile_taken({3.0, 0.0});
+  for (int k = 0; k < static_cast<int>(cfg_.places.revisit_s) + 1; ++k) {
+    vision(s_.utime);
+    run(100);
+  }
+  ASSERT_EQ(brain_.active(), "GoToPile");
+  // From (1.2, 0): the pile at (3.3, 0.2) in four frames, a particle at (2.6, -0.4) in two
+  // (fewer than look_back.hits: no look back at it).
+  s_.odo = {1.2, 0.0, 0.0};
+  run(5);
+  for (int k = 0; k < 4; ++k) {
+    auto m = litter_at(cfg_, s_.utime - 1000 * (4 - k), 2.1, 0.2);
+    if (k >= 2) {  // the particle in the same frames as the pile (a frame not showing a target in view costs it hits)
+      const auto o = litter_at(cfg_, m.utime, 1.4, -0.4);
+      m.n = 2;
+      m.u.push_back(o.u[0]), m.v.push_back(o.v[0]), m.floor_x.push_back(o.floor_x[0]), m.floor_y.push_back(o.floor_y[0]);
+      m.strength.push_back(o.strength[0]);
+    }
+    per.on_litter(m, s_.t);
+  }
+  ASSERT_NE(per.pile(), nullptr);
+  EXPECT_NEAR(per.pile()->p.x, 3.3, 0.01);
+  EXPECT_NEAR(per.pile()->p.y, 0.2, 0.01);
+  EXPECT_EQ(run(5), "Vacuum");
+  // Past the particle (the nearer target): it is done, the pile is not.
+  s_.odo = {2.6 + cfg_.vacuum_pass_m + 0.05, -0.4, 0.0};
+  run(5);
+  ASSERT_NE(per.pile(), nullptr);
+  EXPECT_NE(per.pile()->place, 0);
+  EXPECT_EQ(per.pile()->sighted, 4);
+  // Past the pile: done (and a look back at it, seen in four frames, is what is pending).
+  s_.odo = {3.3 + cfg_.vacuum_pass_m + 0.05, 0.2, 0.0};
+  run(5);
+  const auto& ps = per.piles();
+  const auto place = std::find_if(ps.begin(), ps.end(), [](const PileEstimate& e) { return e.place != 0; });
+  ASSERT_NE(place, ps.end());
+  EXPECT_TRUE(place->done);
+  ASSERT_NE(per.pile(), nullptr);
+  EXPECT_TRUE(per.pile()->look_back);
 }
 
 }  // namespace
