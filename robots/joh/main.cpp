@@ -110,10 +110,10 @@ int main(int argc, char** argv) {
         spdlog::info("joh: t={:.2f} pile places: {} known, {} learnt, {} looks, {} forgotten", sensors.t, pp.places().size(),
                      pp.learnt, pp.revisits, pp.forgotten);
       }
-      if (const auto& per = brain->perception(); per.piles_sighted != sightings) {
-        sightings = per.piles_sighted;
+      if (const auto& pe = brain->perception(); pe.piles_sighted != sightings) {
+        sightings = pe.piles_sighted;
         spdlog::info("joh: t={:.2f} pile {} in view: its estimate moved {:.2f} m to where the camera sees it", sensors.t,
-                     per.last_sighting.first, per.last_sighting.second);
+                     pe.last_sighting.first, pe.last_sighting.second);
       }
       if (brain->active() != last_active) {
         last_active = brain->active();

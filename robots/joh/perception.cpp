@@ -126,9 +126,9 @@ void Perception::refine_piles() {
   if (cfg_.pile_refine_hits <= 0) return;
   for (auto& p : piles_) {
     if (p.done || p.look_back) continue;
+    const double near = p.reckoned || p.place ? cfg_.pile_refine_m : cfg_.pile_refine_seen_m;
     const LitterTarget* best = nullptr;
     for (const auto& t : targets_) {
-      const double near = p.reckoned || p.place ? cfg_.pile_refine_m : cfg_.pile_refine_seen_m;
       if (t.max_hits < cfg_.pile_refine_hits || distance(t.p, p.placed_p) >= near) continue;
       if (t.first_seen < p.announced_t - cfg_.pile_refine_before_s) continue;
       if (!best || t.max_hits > best->max_hits ||

@@ -6,12 +6,15 @@
 
 #include <cstdint>
 #include <cstring>
+#include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
 #include "cleaning/flo_pose_t.hpp"
 #include "cleaning/free_space_t.hpp"
 #include "cleaning/litter_seen_t.hpp"
+#include "pal/core/error.hpp"
 #include "pal/core/params.hpp"
 #include "robots/joh/config.hpp"
 
@@ -29,6 +32,31 @@ inline cleaning::free_space_t all_free(const JohConfig& c, int64_t utime) {
   m.value.assign(static_cast<std::size_t>(m.n), 0.5f);
   m.is_free.assign(static_cast<std::size_t>(m.n), true);
   return m;
+}
+
+// config/joh.yaml's text, for a test to change one value in.
+inline std::string joh_yaml_text() {
+  std::ifstream f(source("config/joh.yaml"));
+  return std::string((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+}
+
+// `find` (once in the text, from `after` on) replaced by `bad`: loading that fails with an
+// error that names `key` and the file's line.
+inline void expect_named_error(std::string text, const std::string& find, const std::string& bad, const std::string& key,
+                               const std::string& after = "") {
+  const auto from = text.find(after);
+  ASSERT_NE(from, std::string::npos) << after;
+  const auto at = text.find(find, from);
+  ASSERT_NE(at, std::string::npos) << find;
+  text.replace(at, find.size(), bad);
+  pal::Params p = pal::Params::parse(text, "joh.yaml");
+  try {
+    JohConfig::load(p);
+    ADD_FAILURE() << "no error for " << bad;
+  } catch (const pal::Error& e) {
+    EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("joh.yaml:"), std::string::npos) << e.what();
+  }
 }
 
 inline JohConfig config() {

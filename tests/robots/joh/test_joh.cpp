@@ -5,11 +5,8 @@
 
 #include <cmath>
 #include <cstring>
-#include <fstream>
-#include <iterator>
 #include <string>
 
-#include "pal/core/params.hpp"
 #include "robots/joh/brain.hpp"
 #include "robots/joh/geometry.hpp"
 #include "robots/joh/look_map.hpp"
@@ -239,19 +236,7 @@ TEST(Perception, ASightingBetweenMissesStartsTheMissedTimeAgain) {
 }
 
 TEST(JohConfigLitter, ANegativeMissTimeIsNamed) {
-  std::ifstream f(source("config/joh.yaml"));
-  std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
-  const auto at = text.find("miss_every_s: 0.0");
-  ASSERT_NE(at, std::string::npos);
-  text.replace(at, 17, "miss_every_s: -1");
-  pal::Params p = pal::Params::parse(text, "joh.yaml");
-  try {
-    JohConfig::load(p);
-    FAIL() << "no error";
-  } catch (const pal::Error& e) {
-    EXPECT_NE(std::string(e.what()).find("litter.miss_every_s"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("joh.yaml:"), std::string::npos) << e.what();
-  }
+  expect_named_error(joh_yaml_text(), "miss_every_s: 0.0", "miss_every_s: -1", "litter.miss_every_s");
 }
 
 TEST(Perception, FreeSpaceObstacleFromTheLowestNonCarpetCell) {
@@ -518,21 +503,7 @@ TEST(Perception, APileSeenNearItsEstimateMovesTheEstimateToIt) {
 }
 
 TEST(JohConfigPile, ANegativeRefineCountIsNamed) {
-  std::ifstream f(source("config/joh.yaml"));
-  std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
-  const auto at = text.find("refine:");
-  ASSERT_NE(at, std::string::npos);
-  const auto h = text.find("hits: 0", at);
-  ASSERT_NE(h, std::string::npos);
-  text.replace(h, 7, "hits: -1");
-  pal::Params p = pal::Params::parse(text, "joh.yaml");
-  try {
-    JohConfig::load(p);
-    FAIL() << "no error";
-  } catch (const pal::Error& e) {
-    EXPECT_NE(std::string(e.what()).find("pile.refine.hits"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("joh.yaml:"), std::string::npos) << e.what();
-  }
+  expect_named_error(joh_yaml_text(), "hits: 0", "hits: -1", "pile.refine.hits", "refine:");
 }
 
 TEST(Perception, FlosHeadingTurnedByTheSquareMarkerIsResolvedByItsTravel) {
@@ -619,6 +590,30 @@ class JohNetwork : public ::testing::Test {
       if (run(10) == "SearchPile") v = std::max(v, cmd_.v);
     }
     return v;
+  }
+  // Standing `seconds`, vision every second; the active CM then.
+  std::string stand(double seconds) {
+    std::string a;
+    for (int k = 0; k < static_cast<int>(seconds); ++k) {
+      vision(s_.utime);
+      a = run(100);
+    }
+    return a;
+  }
+  // Four sonar beams, all at max range but the one behind, at `behind` m (a scan: the next
+  // one is compared with it).
+  void sonar_behind(double behind) {
+    s_.sonar.valid = true;
+    s_.sonar.angle = {0.0, M_PI / 2, M_PI, -M_PI / 2};
+    s_.sonar.range = {3.0, 3.0, static_cast<float>(behind), 3.0};
+    s_.sonar.max_range = 3.0;
+    s_.sonar.utime = 1;
+  }
+  // The echo behind at `range` m in a new scan, then n ticks.
+  void echo_behind(double range, int n) {
+    s_.sonar.range[2] = static_cast<float>(range);
+    s_.sonar.utime = s_.utime + 1;
+    run(n);
   }
   JohConfig cfg_;
   Brain brain_;
@@ -725,17 +720,10 @@ TEST_F(JohNetworkPersonGuard, TheBumpReflexsTurnIsGuardedJustAfterSomeoneWalkedU
 
 TEST_F(JohNetwork, DodgesSomeoneWalkingAtItFromBehind) {
   vision(s_.utime);
-  s_.sonar.valid = true;
-  s_.sonar.angle = {0.0, M_PI / 2, M_PI, -M_PI / 2};
-  s_.sonar.range = {3.0, 3.0, 1.2, 3.0};
-  s_.sonar.max_range = 3.0;
+  sonar_behind(1.2);
   EXPECT_EQ(run(20), "Wander");
   // An echo behind closes from 0.9 m at 0.6 m/s (Joh standing still): someone walking at it.
-  for (int k = 0; k < 4; ++k) {
-    s_.sonar.range[2] = 0.9 - 0.06 * k;
-    s_.sonar.utime = s_.utime + 1;
-    run(10);
-  }
+  for (int k = 0; k < 4; ++k) echo_behind(0.9 - 0.06 * k, 10);
   EXPECT_EQ(run(10), "Dodge");
   EXPECT_GT(cmd_.v, 0.0);             // away from it: forwards
   EXPECT_GE(brain_.blackboard().dodges, 1);
@@ -757,70 +745,42 @@ class JohNetworkDodgeScans : public JohNetwork, public ::testing::WithParamInter
 
 TEST_P(JohNetworkDodgeScans, DodgesOnceTheEchoHasClosedInThatManyScans) {
   vision(s_.utime);
-  s_.sonar.valid = true;
-  s_.sonar.angle = {0.0, M_PI / 2, M_PI, -M_PI / 2};
-  s_.sonar.range = {3.0, 3.0, 1.2, 3.0};
-  s_.sonar.max_range = 3.0;
-  s_.sonar.utime = 1;  // a scan: the one the next is compared with
+  sonar_behind(1.2);
   EXPECT_EQ(run(20), "Wander");
   for (int k = 0; k < GetParam(); ++k) {
     EXPECT_EQ(brain_.active(), "Wander") << "after " << k << " closing scans";
-    s_.sonar.range[2] = 0.9 - 0.06 * k;
-    s_.sonar.utime = s_.utime + 1;
-    run(10);
+    echo_behind(0.9 - 0.06 * k, 10);
   }
   EXPECT_EQ(run(1), "Dodge");
 }
 INSTANTIATE_TEST_SUITE_P(Scans, JohNetworkDodgeScans, ::testing::Values(1, 2, 3));
 
 // dodge.near_m: an echo closing nearer than that needs only dodge.near_scans scans.
-TEST(JohNetworkDodgeNear, ANearEchoNeedsFewerScans) {
-  for (const double start : {0.85, 0.55}) {
-    JohConfig c = config();
-    c.approach_scans = 3;
-    c.approach_near_m = 0.6;
-    c.approach_near_scans = 2;
-    Brain brain(c, source("config/networks/joh.yaml"));
-    Sensors s;
-    s.motors_ready = true;
-    auto run = [&](int n) {
-      for (int k = 0; k < n; ++k) {
-        s.t += 0.01;
-        s.utime = static_cast<int64_t>(std::llround(s.t * 1e6));
-        brain.step(s);
-      }
-      return brain.active();
-    };
-    brain.perception().on_free_space(all_free(c, 0), 0.0);
-    s.sonar.valid = true;
-    s.sonar.angle = {0.0, M_PI / 2, M_PI, -M_PI / 2};
-    s.sonar.range = {3.0, 3.0, static_cast<float>(start + 0.1), 3.0};
-    s.sonar.max_range = 3.0;
-    s.sonar.utime = 1;
-    run(20);
-    for (int k = 0; k < 2; ++k) {
-      s.sonar.range[2] = static_cast<float>(start - 0.06 * k);
-      s.sonar.utime = s.utime + 1;
-      run(10);
-    }
-    // Two closing scans: a dodge for the echo that came within near_m, not for the far one.
-    EXPECT_EQ(run(1), start < 0.6 ? "Dodge" : "Wander") << "from " << start << " m";
-  }
+JohConfig dodge_near() {
+  JohConfig c = config();
+  c.approach_scans = 3;
+  c.approach_near_m = 0.6;
+  c.approach_near_scans = 2;
+  return c;
 }
+class JohNetworkDodgeNear : public JohNetwork, public ::testing::WithParamInterface<double> {
+ protected:
+  JohNetworkDodgeNear() : JohNetwork(dodge_near()) {}
+};
+
+TEST_P(JohNetworkDodgeNear, ANearEchoNeedsFewerScans) {
+  const double start = GetParam();
+  vision(s_.utime);
+  sonar_behind(start + 0.1);
+  run(20);
+  for (int k = 0; k < 2; ++k) echo_behind(start - 0.06 * k, 10);
+  // Two closing scans: a dodge for the echo that came within near_m, not for the far one.
+  EXPECT_EQ(run(1), start < 0.6 ? "Dodge" : "Wander") << "from " << start << " m";
+}
+INSTANTIATE_TEST_SUITE_P(Start, JohNetworkDodgeNear, ::testing::Values(0.85, 0.55));
 
 TEST(JohConfigDodge, NoScansIsNamed) {
-  std::ifstream f(source("config/joh.yaml"));
-  std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
-  const auto at = text.find("closing_m_s: 0.3");
-  ASSERT_NE(at, std::string::npos);
-  text.insert(text.find('\n', at) + 1, "  scans: 0\n");
-  pal::Params p = pal::Params::parse(text, "joh.yaml");
-  try {
-    JohConfig::load(p);
-    FAIL() << "no error";
-  } catch (const pal::Error& e) {
-    EXPECT_NE(std::string(e.what()).find("dodge.scans"), std::string::npos) << e.what();
-  }
+  expect_named_error(joh_yaml_text(), "scans: 2", "scans: 0", "dodge.scans", "dodge:");
 }
 
 TEST_F(JohNetwork, WanderHeadsForFloorNotSeenLately) {
@@ -936,16 +896,8 @@ TEST_F(JohNetworkPlaces, APlaceWhereAPileWasTakenIsVisitedAgainWhenDueWithNoBlin
   run(20);
   auto& per = brain_.perception();
   per.pile_taken({3.0, 0.0});  // a pile vacuumed 3 m ahead
-  auto wait = [&](double seconds) {  // standing, vision every second
-    std::string a;
-    for (int k = 0; k < static_cast<int>(seconds); ++k) {
-      vision(s_.utime);
-      a = run(100);
-    }
-    return a;
-  };
-  EXPECT_EQ(wait(cfg_.places.revisit_s - 2), "Wander");
-  EXPECT_EQ(wait(3), "GoToPile");  // due: to a viewpoint short of it
+  EXPECT_EQ(stand(cfg_.places.revisit_s - 2), "Wander");
+  EXPECT_EQ(stand(3), "GoToPile");  // due: to a viewpoint short of it
   EXPECT_GT(cmd_.v, 0.0);
   s_.odo = {3.0 - cfg_.pile_view_m + 0.05, 0.0, 0.0};
   vision(s_.utime);
@@ -976,11 +928,7 @@ TEST_F(JohNetworkPlacesRefined, ASightedPileIsDoneOnlyWhenItsOwnLitterIsDrivenOv
   run(20);
   auto& per = brain_.perception();
   per.pile_taken({3.0, 0.0});
-  for (int k = 0; k < static_cast<int>(cfg_.places.revisit_s) + 1; ++k) {
-    vision(s_.utime);
-    run(100);
-  }
-  ASSERT_EQ(brain_.active(), "GoToPile");
+  ASSERT_EQ(stand(cfg_.places.revisit_s + 1), "GoToPile");
   // From (1.2, 0): the pile at (3.3, 0.2) in four frames, a particle at (2.6, -0.4) in two
   // (fewer than look_back.hits: no look back at it).
   s_.odo = {1.2, 0.0, 0.0};

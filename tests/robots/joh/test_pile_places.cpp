@@ -4,11 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
-#include <fstream>
-#include <iterator>
 
-#include "pal/core/error.hpp"
-#include "pal/core/params.hpp"
 #include "robots/joh/perception.hpp"
 #include "robots/joh/pile_places.hpp"
 #include "tests/robots/joh/fixtures.hpp"
@@ -178,19 +174,7 @@ TEST(Perception, ATargetRemembersTheMostFramesItWasSeenInOnceOutOfThem) {
 
 TEST(JohConfigPlaces, MaxMissesBelowOneIsNamed) {
   // Joh's own file with the one value changed.
-  std::ifstream f(std::string(CLEANING_SOURCE_DIR) + "/config/joh.yaml");
-  std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
-  const auto at = text.find("max_misses: 3");
-  ASSERT_NE(at, std::string::npos);
-  text.replace(at, 13, "max_misses: 0");
-  pal::Params p = pal::Params::parse(text, "joh.yaml");
-  try {
-    JohConfig::load(p);
-    FAIL() << "no error";
-  } catch (const pal::Error& e) {
-    EXPECT_NE(std::string(e.what()).find("places.max_misses"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("joh.yaml"), std::string::npos) << e.what();
-  }
+  expect_named_error(joh_yaml_text(), "max_misses: 3", "max_misses: 0", "places.max_misses");
 }
 
 }  // namespace
