@@ -83,6 +83,9 @@ bump:
   reverse_speed_m_s: 0.12
   turn_rad_s: 1.0
   turn_s: 1.2                     # still pressed after backing off and turning: again the other way, in an arc
+  guard_behind: true              # its turns guarded (turn_guard) while an echo behind the axle is within the corners' reach:
+                                  # people give way and stand behind Joh, and the reflex's turn swung a back corner into
+                                  # them (seed 1, 330 s: alice). Measured with turn_guard.reverse_clear_m below (see there)
   blacklist_m: 0.45
   blacklist_s: 120.0
 stuck:                            # wheels turning, nothing moving (high-centred on a cable)
@@ -101,6 +104,12 @@ turn_guard:                       # turning sweeps the box's corners (steer.hpp 
                                   # 153; litter removed 0.563 against 0.502 (paired +0.061, SE 0.021). 20 s on the same
                                   # seeds: people 7, furniture 19, the book 22, removed 0.523 (paired -0.040 against 8,
                                   # SE 0.036): fewer people struck, more furniture, no gain. 0: off
+  reverse_clear_m: 0.30           # backing (the bump reflex, Dodge, the turn guard, a pile's blind zone) stops while an echo
+                                  # behind, in a corridor as wide as the box, is nearer the centre than this (0: off). With
+                                  # bump.guard_behind, team seeds 1-12, 900 s lockstep, against both off: Joh's collisions with
+                                  # people 5 against 14, furniture 8 against 11, the book 27 against 24; Flo's 34 against 38;
+                                  # litter removed 0.535 against 0.563 (paired -0.028, SE 0.045; 4 seeds of 12 at 60% both).
+                                  # This alone: people 12, furniture 10, removed 0.533
 dodge:                            # people walk their paths and do not avoid Joh
   range_m: 0.9                    # an echo this near...
   closing_m_s: 0.3                # ...closing this fast (after Joh's own motion)

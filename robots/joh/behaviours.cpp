@@ -192,7 +192,7 @@ class BumpReflexCm final : public abba::CompetenceModule {
   CmStatus iterate(CmContext&) override {
     // A reflex on a contact already made: it turns as it must, but not into someone who has
     // just walked up (it moves straight away from them first).
-    bb_.cmd.guard_turn = bb_.person_lately();
+    bb_.cmd.guard_turn = bb_.person_lately() || (bb_.cfg.bump_guard_behind && bb_.echo_behind_corners());
     const auto& c = bb_.cfg;
     const double dt = bb_.s.t - start_;
     bb_.cmd.tool = 0;

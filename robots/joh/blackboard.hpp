@@ -2,6 +2,7 @@
 // The state Joh's FDs and CMs share within one control tick: the sensors, what vision and
 // radio told it (Perception), and the command being built. The Brain owns it; node types
 // hold a reference.
+#include <cmath>
 #include <cstdint>
 #include <deque>
 #include <utility>
@@ -41,6 +42,7 @@ struct Blackboard {
   double last_bump_t = -1e9, last_bump_angle = 0;
   int64_t bumps = 0;       // presses (rising edges)
   int64_t patrol_goals = 0;  // patrol goals reached, seen again or given up (Wander)
+  int64_t reverses_held = 0;  // control ticks a reverse waited for something behind Joh
   int64_t turns_held = 0;  // control ticks a turn waited for something beside Joh (turn_guard)
   bool was_pressed = false;
   // Stuck (wheels turning, nothing moving: high-centred on a cable): the odometry says Joh
@@ -56,6 +58,16 @@ struct Blackboard {
   SonarScan last_scan;
   double last_approach_t = -1e9, approach_angle = 0;
   // Someone came at Joh within turn_guard.person_s (JohConfig::turn_person_s).
+  // An echo behind the axle (bearing beyond 90 deg) within reach of the box's corners as it
+  // turns (turn_guard.corner_m and margin from the centre): someone standing behind.
+  bool echo_behind_corners() const {
+    if (!s.sonar.valid) return false;
+    const double reach = cfg.turn_corner_m + cfg.turn_margin_m;
+    for (std::size_t i = 0; i < s.sonar.range.size() && i < s.sonar.angle.size(); ++i)
+      if (std::abs(std::remainder(s.sonar.angle[i], 2 * M_PI)) > M_PI / 2 && s.sonar.ring_radius + s.sonar.range[i] < reach)
+        return true;
+    return false;
+  }
   bool person_lately() const { return cfg.turn_person_s > 0 && s.t - last_approach_t < cfg.turn_person_s; }
   int64_t dodges = 0;
   double v = 0;            // body speed from odometry, m/s

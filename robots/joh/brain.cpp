@@ -36,6 +36,11 @@ Command Brain::step(const Sensors& s) {
     bb_.cmd.v = g.v, bb_.cmd.w = g.w;
     bb_.turns_held += g.held;
   }
+  if (bb_.cfg.reverse_clear_m > 0 && bb_.cmd.v < 0 && s.sonar.valid &&
+      clearance(sonar_points(s.sonar), M_PI, bb_.cfg.turn_away_half_width) < bb_.cfg.reverse_clear_m) {
+    bb_.cmd.v = 0;
+    ++bb_.reverses_held;
+  }
   if (!s.motors_ready) bb_.cmd.v = bb_.cmd.w = 0;
   return bb_.cmd;
 }

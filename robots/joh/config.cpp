@@ -62,6 +62,7 @@ JohConfig JohConfig::load(pal::Params& p) {
   c.bump_reverse_speed = p.get<double>("bump.reverse_speed_m_s", c.bump_reverse_speed);
   c.bump_turn_rate = p.get<double>("bump.turn_rad_s", c.bump_turn_rate);
   c.bump_turn_s = p.get<double>("bump.turn_s", c.bump_turn_s);
+  c.bump_guard_behind = p.get<bool>("bump.guard_behind", c.bump_guard_behind);
   c.blacklist_m = p.get<double>("bump.blacklist_m", c.blacklist_m);
   c.blacklist_s = p.get<double>("bump.blacklist_s", c.blacklist_s);
   c.stuck_window_s = p.get<double>("stuck.window_s", c.stuck_window_s);
@@ -78,6 +79,7 @@ JohConfig JohConfig::load(pal::Params& p) {
   c.turn_away_speed = p.get<double>("turn_guard.speed_m_s", c.turn_away_speed);
   c.turn_away_half_width = p.get<double>("turn_guard.away_half_width_m", c.turn_away_half_width);
   c.turn_person_s = p.get<double>("turn_guard.person_s", c.turn_person_s);
+  c.reverse_clear_m = p.get<double>("turn_guard.reverse_clear_m", c.reverse_clear_m);
   c.flo_seen_hold_s = p.get<double>("flo.seen_hold_s", c.flo_seen_hold_s);
   c.flo_known_s = p.get<double>("flo.known_s", c.flo_known_s);
   c.flo_look_s = p.get<double>("flo.look_s", c.flo_look_s);
@@ -137,6 +139,9 @@ JohConfig JohConfig::load(pal::Params& p) {
     throw pal::Error("{}: key 'dodge.scans': must be >= 1, got {}", p.where("dodge.scans"), c.approach_scans);
   if (c.pile_refine_hits < 0)
     throw pal::Error("{}: key 'pile.refine.hits': must be >= 0, got {}", p.where("pile.refine.hits"), c.pile_refine_hits);
+  if (c.reverse_clear_m < 0)
+    throw pal::Error("{}: key 'turn_guard.reverse_clear_m': must be >= 0 (0: off), got {}",
+                     p.where("turn_guard.reverse_clear_m"), c.reverse_clear_m);
   if (c.places.max_misses < 1)
     throw pal::Error("{}: key 'places.max_misses': must be >= 1, got {}", p.where("places.max_misses"), c.places.max_misses);
   return c;

@@ -73,6 +73,7 @@ struct JohConfig {
   // Bump reflex.
   double bump_hold_s = 2.2;         // Bump stays true this long after a press
   double bump_reverse_s = 1.0, bump_reverse_speed = 0.12, bump_turn_rate = 1.0;
+  bool bump_guard_behind = false;   // the reflex's turns guarded (turn_guard) while an echo behind is within the corners' reach
   double bump_turn_s = 1.2;         // the turn after backing off; still pressed then: again, the other way
   double blacklist_m = 0.45, blacklist_s = 120.0;  // a bumped target: ignored there this long
   double stuck_window_s = 5.0;      // odometry moved but no sonar range changed in this long: stuck
@@ -94,6 +95,10 @@ struct JohConfig {
   // (people give way and wait), so even the turns of the CMs that clear Command::guard_turn
   // for furniture (Vacuum, BumpReflex) are guarded. 0: off.
   double turn_person_s = 0.0;
+  // Backing (the bump reflex, Dodge, a pile's blind zone): an echo behind within this of the
+  // centre, in a corridor as wide as the box, stops the reverse (people stand behind Joh).
+  // 0: off.
+  double reverse_clear_m = 0.0;
   // Flo.
   double flo_seen_hold_s = 2.5;     // FloInView held this long after a visible pose (frame time)
   double flo_known_s = 30.0;        // a pose of Flo this recent is where Joh looks for it

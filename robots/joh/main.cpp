@@ -84,6 +84,7 @@ int main(int argc, char** argv) {
     c("dodges", [&] { return static_cast<double>(brain->blackboard().dodges); });
     c("stuck_events", [&] { return static_cast<double>(brain->blackboard().stuck_events); });
     c("turns_held", [&] { return static_cast<double>(brain->blackboard().turns_held); });
+    c("reverses_held", [&] { return static_cast<double>(brain->blackboard().reverses_held); });
     c("look_backs", [&per] { return static_cast<double>(per.look_backs); });
     c("piles_sighted", [&per] { return static_cast<double>(per.piles_sighted); });
     c("pile_places_learnt", [&per] { return static_cast<double>(per.pile_places().learnt); });

@@ -656,6 +656,95 @@ TEST_F(JohNetwork, BumpReflexStillPressedTriesTheOtherWay) {
   EXPECT_EQ(brain_.blackboard().bumps, 1);
 }
 
+// turn_guard.reverse_clear_m: no backing into what stands behind Joh.
+class JohNetworkReverseGuard : public JohNetwork {
+ protected:
+  JohNetworkReverseGuard() : JohNetwork(with_reverse_clear(0.30)) {}
+  static JohConfig with_reverse_clear(double m) {
+    JohConfig c = config();
+    c.reverse_clear_m = m;
+    return c;
+  }
+};
+
+TEST_F(JohNetworkReverseGuard, TheBumpReflexDoesNotBackIntoSomeoneStandingBehind) {
+  vision(s_.utime);
+  // Someone 5 cm behind the sonar ring (0.25 m from the centre, 5 cm from the box's back).
+  sonar_behind(0.05);
+  run(20);
+  EXPECT_EQ(run(50, true), "BumpReflex");  // 0.5 s: it would back off straight
+  EXPECT_EQ(cmd_.v, 0.0);
+  EXPECT_EQ(cmd_.w, 0.0);
+  const int64_t held = brain_.blackboard().reverses_held;
+  EXPECT_GT(held, 0);
+  // They step away (the echo behind at 1.2 m): the reflex backs off as before.
+  echo_behind(1.2, 1);
+  run(5, true);
+  EXPECT_EQ(brain_.active(), "BumpReflex");
+  EXPECT_LT(cmd_.v, 0.0);
+  EXPECT_EQ(brain_.blackboard().reverses_held, held);
+}
+
+TEST_F(JohNetworkReverseGuard, AnEchoBehindButBesideTheBoxsWidthDoesNotHoldTheReverse) {
+  vision(s_.utime);
+  s_.sonar.valid = true;
+  s_.sonar.angle = {0, 3 * M_PI / 4, M_PI, 5 * M_PI / 4};
+  s_.sonar.range = {3.0, 3.0, 3.0, 3.0};
+  s_.sonar.max_range = 3.0;
+  // 0.6 m out at 135 deg: 0.57 m to the side of the axis, beyond the box's half width.
+  s_.sonar.range[1] = 0.6;
+  run(20);
+  EXPECT_EQ(run(50, true), "BumpReflex");
+  EXPECT_LT(cmd_.v, 0.0);
+  EXPECT_EQ(brain_.blackboard().reverses_held, 0);
+}
+
+// bump.guard_behind: the reflex's turn swings the box's back corners into whoever stands
+// behind Joh; with an echo behind within their reach, its turns are guarded.
+class JohNetworkBumpGuardBehind : public JohNetwork {
+ protected:
+  JohNetworkBumpGuardBehind() : JohNetwork(with_guard_behind()) {}
+  static JohConfig with_guard_behind() {
+    JohConfig c = config();
+    c.bump_guard_behind = true;
+    return c;
+  }
+  // Eight beams at max range but one, at `range` m from the ring.
+  void one_echo(int beam, double range) {
+    s_.sonar.valid = true;
+    s_.sonar.angle = {0, M_PI / 4, M_PI / 2, 3 * M_PI / 4, M_PI, 5 * M_PI / 4, 3 * M_PI / 2, 7 * M_PI / 4};
+    s_.sonar.range.assign(8, 3.0);
+    s_.sonar.range[static_cast<std::size_t>(beam)] = range;
+    s_.sonar.max_range = 3.0;
+  }
+};
+
+TEST_F(JohNetworkBumpGuardBehind, TheReflexsTurnIsGuardedWithSomeoneStandingBehind) {
+  vision(s_.utime);
+  one_echo(5, 0.05);  // behind on the right (225 deg), 5 cm from the ring: the back right corner's way
+  run(20);
+  EXPECT_TRUE(brain_.blackboard().echo_behind_corners());
+  const int64_t before = brain_.blackboard().turns_held;
+  EXPECT_EQ(run(150, true), "BumpReflex");  // 1.5 s: in its turn
+  EXPECT_GT(brain_.blackboard().turns_held, before);
+  EXPECT_EQ(cmd_.w, 0.0);
+}
+
+TEST_F(JohNetworkBumpGuardBehind, AnEchoBesideOrFartherBehindLeavesTheReflexsTurnAlone) {
+  vision(s_.utime);
+  one_echo(2, 0.05);  // beside the axle (90 deg): not behind
+  run(20);
+  EXPECT_FALSE(brain_.blackboard().echo_behind_corners());
+  one_echo(4, 0.30);  // behind, 0.5 m from the centre: beyond the corners' reach
+  run(20);
+  EXPECT_FALSE(brain_.blackboard().echo_behind_corners());
+  const int64_t before = brain_.blackboard().turns_held;
+  EXPECT_EQ(run(150, true), "BumpReflex");
+  EXPECT_EQ(cmd_.v, 0.0);
+  EXPECT_NE(cmd_.w, 0.0);
+  EXPECT_EQ(brain_.blackboard().turns_held, before);
+}
+
 TEST_F(JohNetwork, TheTurnGuardHoldsWandersTurnsButNotTheBumpReflexs) {
   // A leg 5 cm from the sonar ring beside the axle, on the left: a turn either way would
   // swing a corner of the box into it (turn_guard).
@@ -778,6 +867,11 @@ TEST_P(JohNetworkDodgeNear, ANearEchoNeedsFewerScans) {
   EXPECT_EQ(run(1), start < 0.6 ? "Dodge" : "Wander") << "from " << start << " m";
 }
 INSTANTIATE_TEST_SUITE_P(Start, JohNetworkDodgeNear, ::testing::Values(0.85, 0.55));
+
+TEST(JohConfigTurnGuard, ANegativeReverseClearanceIsNamed) {
+  expect_named_error(joh_yaml_text(), "reverse_clear_m: 0.", "reverse_clear_m: -0.3", "turn_guard.reverse_clear_m",
+                     "turn_guard:");
+}
 
 TEST(JohConfigDodge, NoScansIsNamed) {
   expect_named_error(joh_yaml_text(), "scans: 2", "scans: 0", "dodge.scans", "dodge:");
