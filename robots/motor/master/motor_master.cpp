@@ -182,17 +182,23 @@ void MotorMaster::track_odometry() {
   for (int i = 0; i < 2; ++i) {
     WheelTrack& t = track_[i];
     const RemoteDrive& d = *wheels[i];
-    if (t.epoch != d.epoch()) {  // the drive restarted: its position restarts too
+    if (t.epoch != d.epoch()) {  // brought up again: by our Reset Communication, or it restarted
       t.epoch = d.epoch();
-      t.last.reset();
+      t.resumed = true;
     }
     if (d.position_samples() == t.samples || !d.position()) continue;
     t.samples = d.position_samples();
     const int32_t p = *d.position();
     if (t.last) {
       // Wrap-safe difference of two 32-bit counters.
-      t.pending += static_cast<int32_t>(static_cast<uint32_t>(p) - static_cast<uint32_t>(*t.last));
+      const int32_t step = static_cast<int32_t>(static_cast<uint32_t>(p) - static_cast<uint32_t>(*t.last));
+      // After a Reset Communication the drive's counter goes on (CiA 301), and what the wheel
+      // rolled while it was lost is in it; a drive that restarted counts afresh from zero, so
+      // a first count nearer zero than the last one is a new count, not travel.
+      const bool restarted = t.resumed && std::abs(static_cast<int64_t>(p)) < std::abs(static_cast<int64_t>(step));
+      if (!restarted) t.pending += step;
     }
+    t.resumed = false;
     t.last = p;
     t.fresh = true;
   }

@@ -104,6 +104,7 @@ class MotorMaster {
     uint64_t samples = 0;
     int64_t pending = 0;  // counts rolled since the last integration
     bool fresh = false;
+    bool resumed = false;  // a new epoch: the next count tells whether the drive restarted
   };
   std::array<WheelTrack, 2> track_{};
   std::vector<uint64_t> owed_replies_;  // per drive: replies() needed to settle the cycle

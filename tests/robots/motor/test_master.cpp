@@ -218,6 +218,37 @@ TEST(MotorMaster, ALostDriveStopsTheRobotWithinTwoHeartbeatsAndComesBack) {
   EXPECT_LT(pose_after.x - pose_before.x, 1.5);
 }
 
+TEST(MotorMaster, AWheelsTravelWhileItsDriveWasLostIsCountedWhenItComesBackWithoutRestarting) {
+  // The right wheel's frames are cut for 300 ms while spinning (a cable fault, or a heartbeat
+  // missed under load): the master stops and brings the drive up again by NMT Reset
+  // Communication, after which the drive's position counter goes on (CiA 301). What the wheel
+  // rolled meanwhile, ramping down, is in that counter and must reach the odometry.
+  const auto mc = motor::master::default_master_config("flo");
+  BusLoop b(mc);
+  b.power_on();
+  b.start();
+  ASSERT_TRUE(b.run_until([&] { return all_ready(b); }, 2s));
+  const double l0 = b.motors[0].read().position, r0 = b.motors[1].read().position;
+  b.master->command_wheels(-8.0, 8.0);
+  b.run(1s);
+  bool cut = true;
+  b.tamper = [&](Frame& f) { return !(cut && (f.id & 0x7F) == 2); };
+  ASSERT_TRUE(b.run_until([&] { return !b.master->ready(); }, 1s));
+  b.run(300ms);
+  cut = false;
+  ASSERT_TRUE(b.run_until([&] { return all_ready(b); }, 2s)) << b.master->health().reason;
+  EXPECT_EQ(b.master->health().drives[1].bringups, 2u);
+  b.master->command_wheels(-8.0, 8.0);
+  b.run(500ms);
+  b.master->command_wheels(0.0, 0.0);
+  b.run(1s);
+  const double dl = (b.motors[0].read().position - l0) * mc.wheel_radius;
+  const double dr = (b.motors[1].read().position - r0) * mc.wheel_radius;
+  const double q = 2 * std::numbers::pi / 4096 * mc.wheel_radius;
+  EXPECT_NEAR(b.master->odometry().pose.theta, std::remainder((dr - dl) / mc.wheel_base, 2 * std::numbers::pi),
+              4 * q / mc.wheel_base);
+}
+
 TEST(MotorMaster, ADriveThatReturnsWithoutBootUpIsResetAndBroughtUp) {
   BusLoop b;
   b.power_on();
