@@ -2,7 +2,6 @@
 // The state Joh's FDs and CMs share within one control tick: the sensors, what vision and
 // radio told it (Perception), and the command being built. The Brain owns it; node types
 // hold a reference.
-#include <cmath>
 #include <cstdint>
 #include <deque>
 #include <utility>
@@ -57,17 +56,12 @@ struct Blackboard {
   // Something (a person) coming at Joh: from consecutive sonar scans, less Joh's own motion.
   SonarScan last_scan;
   double last_approach_t = -1e9, approach_angle = 0;
-  // Someone came at Joh within turn_guard.person_s (JohConfig::turn_person_s).
   // An echo behind the axle (bearing beyond 90 deg) within reach of the box's corners as it
   // turns (turn_guard.corner_m and margin from the centre): someone standing behind.
   bool echo_behind_corners() const {
-    if (!s.sonar.valid) return false;
-    const double reach = cfg.turn_corner_m + cfg.turn_margin_m;
-    for (std::size_t i = 0; i < s.sonar.range.size() && i < s.sonar.angle.size(); ++i)
-      if (std::abs(std::remainder(s.sonar.angle[i], 2 * M_PI)) > M_PI / 2 && s.sonar.ring_radius + s.sonar.range[i] < reach)
-        return true;
-    return false;
+    return s.sonar.valid && nearest_echo(s.sonar, cfg.turn_corner_m + cfg.turn_margin_m, true).has_value();
   }
+  // Someone came at Joh within turn_guard.person_s (JohConfig::turn_person_s).
   bool person_lately() const { return cfg.turn_person_s > 0 && s.t - last_approach_t < cfg.turn_person_s; }
   int64_t dodges = 0;
   double v = 0;            // body speed from odometry, m/s

@@ -56,17 +56,23 @@ Steer steer(const std::vector<Point>& obstacles, double desired, double speed, c
   return out;
 }
 
+std::optional<NearEcho> nearest_echo(const SonarScan& s, double within, bool behind_only) {
+  std::optional<NearEcho> best;
+  for (std::size_t i = 0; i < s.angle.size() && i < s.range.size(); ++i) {
+    if (s.range[i] >= s.max_range - 1e-3) continue;
+    if (behind_only && std::abs(std::remainder(s.angle[i], 2 * M_PI)) <= M_PI / 2) continue;
+    const double d = s.ring_radius + s.range[i];
+    if (d < (best ? best->distance : within)) best = NearEcho{d, s.angle[i]};
+  }
+  return best;
+}
+
 TurnGuarded turn_guard(const SonarScan& s, double v, double w, const JohConfig& c) {
   TurnGuarded g{v, w, false};
   if (c.turn_corner_m <= 0 || std::abs(w) < 0.05 || !s.valid) return g;
-  double nearest = c.turn_corner_m + c.turn_margin_m, bearing = 0;
-  bool beside = false;
-  for (std::size_t i = 0; i < s.angle.size() && i < s.range.size(); ++i) {
-    if (s.range[i] >= s.max_range - 1e-3) continue;
-    const double d = s.ring_radius + s.range[i];
-    if (d < nearest) nearest = d, bearing = s.angle[i], beside = true;
-  }
-  if (!beside) return g;
+  const auto near = nearest_echo(s, c.turn_corner_m + c.turn_margin_m);
+  if (!near) return g;
+  const double bearing = near->bearing;
   // The corner nearest it swings away from it turning one way: right for something ahead
   // of the axle on the left (or behind it on the right), left otherwise. Beside the axle
   // either way brings a corner round.

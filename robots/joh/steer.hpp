@@ -4,6 +4,7 @@
 // the floor from about 0.9 m ahead) and the sonar ring's echoes (near and to the sides);
 // the heading that is open and nearest the desired one wins. Pure function.
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "robots/joh/config.hpp"
@@ -33,6 +34,13 @@ struct Steer {
 
 // desired: heading wanted (robot frame, rad); speed: cruising speed.
 Steer steer(const std::vector<Point>& obstacles, double desired, double speed, const JohConfig& c);
+
+// The nearest echo nearer the centre than `within` (range from the ring plus its radius),
+// of beams behind the axle only when behind_only; none at max range.
+struct NearEcho {
+  double distance = 0, bearing = 0;  // from the centre; robot frame
+};
+std::optional<NearEcho> nearest_echo(const SonarScan& s, double within, bool behind_only = false);
 
 // A command (v, w) made safe for what stands beside Joh: turning, the corners of its box
 // sweep out to c.turn_corner_m from the centre, so an echo nearer than that plus the

@@ -194,7 +194,7 @@ void MotorMaster::track_odometry() {
       const int32_t step = static_cast<int32_t>(static_cast<uint32_t>(p) - static_cast<uint32_t>(*t.last));
       // After a Reset Communication the drive's counter goes on (CiA 301), and what the wheel
       // rolled while it was lost is in it; a drive that restarted counts afresh from zero, so
-      // a first count nearer zero than the last one is a new count, not travel.
+      // a first count nearer zero than its step from the last one is a new count, not travel.
       const bool restarted = t.resumed && std::abs(static_cast<int64_t>(p)) < std::abs(static_cast<int64_t>(step));
       if (!restarted) t.pending += step;
     }

@@ -68,6 +68,14 @@ inline JohConfig config() {
   return c;
 }
 
+// The repository's config with `change` made to it (a fixture's variant).
+template <class F>
+JohConfig config_with(F change) {
+  JohConfig c = config();
+  change(c);
+  return c;
+}
+
 inline cleaning::litter_seen_t litter_at(const JohConfig& c, int64_t utime, double x, double y, float strength = 1.0f) {
   cleaning::litter_seen_t m{};
   m.utime = utime;

@@ -609,6 +609,15 @@ class JohNetwork : public ::testing::Test {
     s_.sonar.max_range = 3.0;
     s_.sonar.utime = 1;
   }
+  // Eight beams round the ring (ahead, then counter-clockwise), all at max range but `beam`,
+  // at `range` m from the ring (none: max range for all).
+  void ring_echo(int beam = -1, double range = 3.0) {
+    s_.sonar.valid = true;
+    s_.sonar.angle = {0, M_PI / 4, M_PI / 2, 3 * M_PI / 4, M_PI, 5 * M_PI / 4, 3 * M_PI / 2, 7 * M_PI / 4};
+    s_.sonar.range.assign(8, 3.0);
+    if (beam >= 0) s_.sonar.range[static_cast<std::size_t>(beam)] = range;
+    s_.sonar.max_range = 3.0;
+  }
   // The echo behind at `range` m in a new scan, then n ticks.
   void echo_behind(double range, int n) {
     s_.sonar.range[2] = static_cast<float>(range);
@@ -659,12 +668,7 @@ TEST_F(JohNetwork, BumpReflexStillPressedTriesTheOtherWay) {
 // turn_guard.reverse_clear_m: no backing into what stands behind Joh.
 class JohNetworkReverseGuard : public JohNetwork {
  protected:
-  JohNetworkReverseGuard() : JohNetwork(with_reverse_clear(0.30)) {}
-  static JohConfig with_reverse_clear(double m) {
-    JohConfig c = config();
-    c.reverse_clear_m = m;
-    return c;
-  }
+  JohNetworkReverseGuard() : JohNetwork(config_with([](JohConfig& c) { c.reverse_clear_m = 0.30; })) {}
 };
 
 TEST_F(JohNetworkReverseGuard, TheBumpReflexDoesNotBackIntoSomeoneStandingBehind) {
@@ -687,12 +691,7 @@ TEST_F(JohNetworkReverseGuard, TheBumpReflexDoesNotBackIntoSomeoneStandingBehind
 
 TEST_F(JohNetworkReverseGuard, AnEchoBehindButBesideTheBoxsWidthDoesNotHoldTheReverse) {
   vision(s_.utime);
-  s_.sonar.valid = true;
-  s_.sonar.angle = {0, 3 * M_PI / 4, M_PI, 5 * M_PI / 4};
-  s_.sonar.range = {3.0, 3.0, 3.0, 3.0};
-  s_.sonar.max_range = 3.0;
-  // 0.6 m out at 135 deg: 0.57 m to the side of the axis, beyond the box's half width.
-  s_.sonar.range[1] = 0.6;
+  ring_echo(3, 0.6);  // 0.6 m out at 135 deg: 0.57 m to the side of the axis, beyond the box's half width
   run(20);
   EXPECT_EQ(run(50, true), "BumpReflex");
   EXPECT_LT(cmd_.v, 0.0);
@@ -703,25 +702,12 @@ TEST_F(JohNetworkReverseGuard, AnEchoBehindButBesideTheBoxsWidthDoesNotHoldTheRe
 // behind Joh; with an echo behind within their reach, its turns are guarded.
 class JohNetworkBumpGuardBehind : public JohNetwork {
  protected:
-  JohNetworkBumpGuardBehind() : JohNetwork(with_guard_behind()) {}
-  static JohConfig with_guard_behind() {
-    JohConfig c = config();
-    c.bump_guard_behind = true;
-    return c;
-  }
-  // Eight beams at max range but one, at `range` m from the ring.
-  void one_echo(int beam, double range) {
-    s_.sonar.valid = true;
-    s_.sonar.angle = {0, M_PI / 4, M_PI / 2, 3 * M_PI / 4, M_PI, 5 * M_PI / 4, 3 * M_PI / 2, 7 * M_PI / 4};
-    s_.sonar.range.assign(8, 3.0);
-    s_.sonar.range[static_cast<std::size_t>(beam)] = range;
-    s_.sonar.max_range = 3.0;
-  }
+  JohNetworkBumpGuardBehind() : JohNetwork(config_with([](JohConfig& c) { c.bump_guard_behind = true; })) {}
 };
 
 TEST_F(JohNetworkBumpGuardBehind, TheReflexsTurnIsGuardedWithSomeoneStandingBehind) {
   vision(s_.utime);
-  one_echo(5, 0.05);  // behind on the right (225 deg), 5 cm from the ring: the back right corner's way
+  ring_echo(5, 0.05);  // behind on the right (225 deg), 5 cm from the ring: the back right corner's way
   run(20);
   EXPECT_TRUE(brain_.blackboard().echo_behind_corners());
   const int64_t before = brain_.blackboard().turns_held;
@@ -732,10 +718,10 @@ TEST_F(JohNetworkBumpGuardBehind, TheReflexsTurnIsGuardedWithSomeoneStandingBehi
 
 TEST_F(JohNetworkBumpGuardBehind, AnEchoBesideOrFartherBehindLeavesTheReflexsTurnAlone) {
   vision(s_.utime);
-  one_echo(2, 0.05);  // beside the axle (90 deg): not behind
+  ring_echo(2, 0.05);  // beside the axle (90 deg): not behind
   run(20);
   EXPECT_FALSE(brain_.blackboard().echo_behind_corners());
-  one_echo(4, 0.30);  // behind, 0.5 m from the centre: beyond the corners' reach
+  ring_echo(4, 0.30);  // behind, 0.5 m from the centre: beyond the corners' reach
   run(20);
   EXPECT_FALSE(brain_.blackboard().echo_behind_corners());
   const int64_t before = brain_.blackboard().turns_held;
@@ -749,11 +735,7 @@ TEST_F(JohNetwork, TheTurnGuardHoldsWandersTurnsButNotTheBumpReflexs) {
   // A leg 5 cm from the sonar ring beside the axle, on the left: a turn either way would
   // swing a corner of the box into it (turn_guard).
   vision(s_.utime);
-  s_.sonar.valid = true;
-  s_.sonar.angle = {0, M_PI / 4, M_PI / 2, 3 * M_PI / 4, M_PI, 5 * M_PI / 4, 3 * M_PI / 2, 7 * M_PI / 4};
-  s_.sonar.range.assign(8, 3.0);
-  s_.sonar.range[2] = 0.05;
-  s_.sonar.max_range = 3.0;
+  ring_echo(2, 0.05);
   EXPECT_EQ(run(100), "Wander");
   const int64_t held_wandering = brain_.blackboard().turns_held;
   EXPECT_GT(held_wandering, 0);  // Wander would turn: held
@@ -766,20 +748,12 @@ TEST_F(JohNetwork, TheTurnGuardHoldsWandersTurnsButNotTheBumpReflexs) {
 
 class JohNetworkPersonGuard : public JohNetwork {
  protected:
-  JohNetworkPersonGuard() : JohNetwork(with_person_s(8.0)) {}
-  static JohConfig with_person_s(double s) {
-    JohConfig c = config();
-    c.turn_person_s = s;
-    return c;
-  }
+  JohNetworkPersonGuard() : JohNetwork(config_with([](JohConfig& c) { c.turn_person_s = 8.0; })) {}
 };
 
 TEST_F(JohNetworkPersonGuard, TheBumpReflexsTurnIsGuardedJustAfterSomeoneWalkedUp) {
   vision(s_.utime);
-  s_.sonar.valid = true;
-  s_.sonar.angle = {0, M_PI / 4, M_PI / 2, 3 * M_PI / 4, M_PI, 5 * M_PI / 4, 3 * M_PI / 2, 7 * M_PI / 4};
-  s_.sonar.range.assign(8, 3.0);
-  s_.sonar.max_range = 3.0;
+  ring_echo();
   EXPECT_EQ(run(20), "Wander");
   // Someone walks at Joh's left side at 0.6 m/s and stops 5 cm from the sonar ring, beside
   // the axle: a turn either way would swing a corner of the box into them.

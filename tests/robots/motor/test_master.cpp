@@ -32,6 +32,16 @@ std::vector<SdoStep> sdo_requests_to(const BusLoop& b, canopen::NodeId n) {
   }
   return out;
 }
+
+// Each wheel's travel on the floor since it stood at l0, r0 (rad), by the motors' truth, and
+// one encoder count of it (4096 a turn).
+struct WheelTravel {
+  double left = 0, right = 0;
+};
+WheelTravel travel_since(BusLoop& b, double l0, double r0, const motor::master::MasterConfig& mc) {
+  return {(b.motors[0].read().position - l0) * mc.wheel_radius, (b.motors[1].read().position - r0) * mc.wheel_radius};
+}
+double one_count(const motor::master::MasterConfig& mc) { return 2 * std::numbers::pi / 4096 * mc.wheel_radius; }
 }  // namespace
 
 TEST(MotorMaster, BringsEveryNodeUpInTheCiaOrder) {
@@ -139,10 +149,9 @@ TEST(MotorMaster, OdometryOfAStraightLine) {
   b.run(2s);
   b.master->command_wheels(0.0, 0.0);
   b.run(1s);
-  const double dl = (b.motors[0].read().position - l0) * mc.wheel_radius;
-  const double dr = (b.motors[1].read().position - r0) * mc.wheel_radius;
+  const auto [dl, dr] = travel_since(b, l0, r0, mc);
   const auto o = b.master->odometry();
-  const double q = 2 * std::numbers::pi / 4096 * mc.wheel_radius;  // one encoder count
+  const double q = one_count(mc);
   EXPECT_NEAR(dl, 1.0, 0.1);  // about 10 rad/s * 2 s * 0.05 m
   EXPECT_NEAR(o.pose.x, 0.5 * (dl + dr), 2 * q);
   EXPECT_NEAR(o.pose.y, 0.0, 1e-9);
@@ -167,10 +176,9 @@ TEST(MotorMaster, OdometryOfATurnInPlace) {
   b.run(1s);
   b.master->command_wheels(0.0, 0.0);
   b.run(1s);
-  const double dl = (b.motors[0].read().position - l0) * mc.wheel_radius;
-  const double dr = (b.motors[1].read().position - r0) * mc.wheel_radius;
+  const auto [dl, dr] = travel_since(b, l0, r0, mc);
   const auto o = b.master->odometry();
-  const double q = 2 * std::numbers::pi / 4096 * mc.wheel_radius;
+  const double q = one_count(mc);
   EXPECT_NEAR(o.pose.theta, (dr - dl) / mc.wheel_base, 2 * q / mc.wheel_base);
   EXPECT_NEAR(o.pose.theta, 2 * 3.0 * 1.0 * mc.wheel_radius / mc.wheel_base, 0.08);  // ~1 rad
   EXPECT_NEAR(o.pose.x, 0.0, 2 * q);
@@ -242,9 +250,8 @@ TEST(MotorMaster, AWheelsTravelWhileItsDriveWasLostIsCountedWhenItComesBackWitho
   b.run(500ms);
   b.master->command_wheels(0.0, 0.0);
   b.run(1s);
-  const double dl = (b.motors[0].read().position - l0) * mc.wheel_radius;
-  const double dr = (b.motors[1].read().position - r0) * mc.wheel_radius;
-  const double q = 2 * std::numbers::pi / 4096 * mc.wheel_radius;
+  const auto [dl, dr] = travel_since(b, l0, r0, mc);
+  const double q = one_count(mc);
   EXPECT_NEAR(b.master->odometry().pose.theta, std::remainder((dr - dl) / mc.wheel_base, 2 * std::numbers::pi),
               4 * q / mc.wheel_base);
 }
