@@ -47,11 +47,12 @@ dump:
   lift_s: 1.2                     # held still once the brush is lifted: it spins down from 20 rad/s (the drive's ramp) and lets go of its load below 1 rad/s, 0.96 s later; turning back meanwhile left the pile 0.18 m from where Flo reports it
   sonar_clearance_m: 0.6
   front_block_m: 0.35
+  ahead_left_m: 0.20              # driving out, a front-left (45 deg) sonar echo nearer than this turns on the spot too: an edge the body's front-left corner would meet (0: off; seed 4's equipment at 580 s)
 seek:
   speed_m_s: 0.2
   hit_turn_s: 0.8                 # turning right on the spot after a front hit
   corner_memory_s: 4.0
-  ahead_left_m: 0.0               # seeking straight, a front-left (45 deg) sonar echo nearer than this turns right on the spot: an edge between the front-left whisker and the body side (0: off). 0.20 ends the start collision with cabinet[2] on seeds 1, 2, 3 and 5, but the changed path leads seed 4 and the in-process lab run under desk[0] into chair[0]'s legs (40 and 28 collisions)
+  ahead_left_m: 0.20              # seeking straight, a front-left (45 deg) sonar echo nearer than this turns right on the spot: an edge between the front-left whisker and the body side, where no whisker feels (0: off). Flo alone, seeds 1-8, 600 s: the start collision with cabinet[2]'s corner gone on all (none at all with dump.ahead_left_m; the sim's sonar fan of three rays had let chair[0]'s legs through, and 2 seeds took 40 collisions)
   corner_speed_m_s: 0.12
   corner_turn_rad_s: 0.7
   inner_corner_creep_m_s: 0.03    # Follow: creeping while turning right at a front contact

@@ -201,7 +201,8 @@ class DumpCm final : public abba::CompetenceModule {
                                                          s.left_front.deflection, s.left_rear.deflection}) > c.whisker_touch;
         if (clear && !touch) {
           phase_ = Phase::Dump;
-        } else if (touch || bb_.sonar_min(0.0, 0.4) < c.dump_front_block || travelled >= c.dump_max_travel) {
+        } else if (touch || bb_.sonar_min(0.0, 0.4) < c.dump_front_block || edge_ahead_left() ||
+                   travelled >= c.dump_max_travel) {
           // Blocked, or no open floor along this line: turn on the spot and go on from here.
           bb_.cmd.w = -c.dump_turn_rate;
           if (travelled >= c.dump_max_travel) out_x_ = s.x, out_y_ = s.y;
@@ -250,6 +251,11 @@ class DumpCm final : public abba::CompetenceModule {
   }
 
  private:
+  // An edge between the front-left whisker and the body's side, seen only by the 45 deg beam
+  // (the front beam misses it): the body's corner would meet it.
+  bool edge_ahead_left() const {
+    return bb_.cfg.dump_ahead_left > 0 && bb_.sonar_min(M_PI / 4, 0.3) < bb_.cfg.dump_ahead_left;
+  }
   bool near_legs() const {
     const auto& l = bb_.wall_leg;
     return l && std::hypot(bb_.s.x - l->first, bb_.s.y - l->second) < bb_.cfg.dump_leg_distance;

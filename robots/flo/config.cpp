@@ -49,6 +49,7 @@ FloConfig FloConfig::load(pal::Params& p) {
   c.dump_lift_s = p.get<double>("dump.lift_s", c.dump_lift_s);
   c.dump_clearance = p.get<double>("dump.sonar_clearance_m", c.dump_clearance);
   c.dump_front_block = p.get<double>("dump.front_block_m", c.dump_front_block);
+  c.dump_ahead_left = p.get<double>("dump.ahead_left_m", c.dump_ahead_left);
   c.seek_speed = p.get<double>("seek.speed_m_s", c.seek_speed);
   c.hit_turn_s = p.get<double>("seek.hit_turn_s", c.hit_turn_s);
   c.corner_memory_s = p.get<double>("seek.corner_memory_s", c.corner_memory_s);

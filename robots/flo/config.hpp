@@ -43,6 +43,7 @@ struct FloConfig {
   double clear_max_s = 20.0;          // s: following on past legs before a dump at most
   double dump_clearance = 0.6;        // m: every sonar range must exceed this to dump
   double dump_front_block = 0.35;     // m: a front sonar below this turns instead of driving
+  double dump_ahead_left = 0.0;       // m: driving out, a front-left (45 deg) echo nearer turns too (0: off)
   // ReverseTurn / Stop.
   double seek_speed = 0.2;            // m/s straight ahead to find a wall
   double hit_turn_s = 0.8;            // s turning right after a front hit

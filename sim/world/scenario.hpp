@@ -109,7 +109,9 @@ struct SonarSpec {
   std::vector<double> angles;  // bearings in the robot frame
   double ring_radius = 0.2, height = 0.25, max_range = 3.0, min_range = 0.05;
   double beam_width = 0.35, noise_sd = 0.01;
-  int rays_per_beam = 3;
+  // The cone as a fan of rays 2.5 deg apart: a real transducer hears a chair leg (3 cm)
+  // anywhere in its cone, and three rays 10 deg apart let one through between them at 0.3 m.
+  int rays_per_beam = 9;
 };
 
 struct BrushSpec {

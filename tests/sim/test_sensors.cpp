@@ -93,6 +93,25 @@ TEST(Sonar, RangesToWallsAndAPole) {
   EXPECT_NEAR(s[2].angle_rad, M_PI / 2, 1e-12);
 }
 
+// A chair leg (3 cm) 0.3 m out, 6.5 deg off the beam's axis: between the rays of a fan of
+// three (0 and 10 deg), on the default fan's (5 and 7.5 deg). Outside the cone: silence.
+TEST(Sonar, AThinLegAnywhereInTheConeIsHeard) {
+  auto joh_with_leg_at = [](double off_deg, const std::string& sonar) {
+    const double a = off_deg * M_PI / 180;
+    const std::string pole = "poles:\n  - {center: [" + std::to_string(2.2 + 0.3 * std::cos(a)) + ", " +
+                             std::to_string(3 + 0.3 * std::sin(a)) + "], radius: 0.015}\n";
+    World w(test::room(6, pole + "robots:\n  - {name: joh, kind: joh, pose: [2, 3, 0], sonar: {noise_sd: 0" +
+                              sonar + "}}\n"));
+    w.advance(0.1);
+    return w.sonar(0)[0];  // east, from (2.2, 3)
+  };
+  const auto heard = joh_with_leg_at(6.5, "");
+  ASSERT_TRUE(heard.echo);
+  EXPECT_NEAR(heard.range_m, 0.3 - 0.015, 0.004);
+  EXPECT_FALSE(joh_with_leg_at(6.5, ", rays_per_beam: 3").echo) << "the leg is not between the sparse fan's rays";
+  EXPECT_FALSE(joh_with_leg_at(14.0, "").echo);  // the east wall is 3.75 m away, beyond the range
+}
+
 TEST(Sonar, NoiseIsSeededAndSmall) {
   const std::string y = "robots:\n  - {name: joh, kind: joh, pose: [2, 3, 0], sonar: {noise_sd: 0.02}}\n";
   World a(test::room(6, y)), b(test::room(6, y));

@@ -108,9 +108,9 @@ TEST(FloClosedLoop, SweepsTheLabForTenMinutes) {
   ASSERT_GE(loop.world().piles().size(), 1u);
   for (const auto& p : loop.world().piles())
     EXPECT_GE(flo::test::wall_distance(loop.world().scenario(), p.x, p.y), 0.4) << "pile at " << p.x << "," << p.y;
-  // 68% (it was 37% while the sim's wheel spheres caught legs the tyres pass; before that
-  // 67%, then 81%): this path's first Timer runs out at the start of the north wall's desk,
-  // before a back leg was felt, so its dump turns out under the desk (the stack's path: 98%).
+  // 94% since the sonar's fan has nine rays and the front-left rules turn Flo from the
+  // cabinet at the start (68% before, when this path's first Timer ran out at the start of
+  // the north wall's desk and its dump turned out under the desk; the stack's path: 98%).
   EXPECT_GE(wall_zone_in_piles(loop), 0.6 * loop.world().metrics().litter.wall_zone_initial);
   ASSERT_GE(ms.all.reported, 10);
   ASSERT_GE(ms.all.passed, 10);
@@ -301,7 +301,7 @@ robots:
 
 TEST(FloClosedLoop, AnEdgeInTheFrontBlindSpotIsTurnedAwayFromBySonar) {
   flo::FloConfig on = flo::test::load_config();
-  on.seek_ahead_left = 0.20;  // off in config/flo.yaml (see there)
+  EXPECT_GT(on.seek_ahead_left, 0.0) << "on in config/flo.yaml";
   WorldLoop loop(blind_spot_cabinet(), on);
   loop.run(20.0);
   for (const auto& e : loop.world().collisions())
@@ -315,6 +315,59 @@ TEST(FloClosedLoop, AnEdgeInTheFrontBlindSpotIsTurnedAwayFromBySonar) {
   WorldLoop blind(blind_spot_cabinet(), off);
   blind.run(20.0);
   EXPECT_GE(blind.stats().collisions, 1) << "the corner was not in the blind spot: the test shows nothing";
+}
+
+}  // namespace
+
+namespace {
+
+// Driving out to dump, Flo heads for an edge between the front-left whisker and the body's
+// side (a cabinet's corner 0.14 m left of its line): the front-left sonar's echo turns it on
+// the spot before its body's corner meets the edge; without that rule the body strikes it.
+// Flo follows the south wall westwards and its Timer is made to expire at 1 s: it turns
+// right to face north at x = 2.79 and drives out towards the cabinet's south-east corner.
+struct DumpOutcome {
+  int collisions = 0;
+  double turn_x = 0;  // where the way out began
+};
+
+DumpOutcome dump_towards_an_edge(double ahead_left_m) {
+  auto sc = room_4_by_5("dump_edge", R"(
+cabinets:
+  - {center: [2.15, 1.6], size: [1.0, 0.6]}
+litter: {wall_zone: 0, open_floor: 0}
+robots:
+  - {name: flo, kind: flo, pose: [3.0, 0.34, 180]}
+)");
+  auto cfg = flo::test::load_config();
+  cfg.dump_ahead_left = ahead_left_m;
+  WorldLoop loop(std::move(sc), cfg);
+  auto& net = loop.brain().network();
+  loop.run(1.0);
+  net.set_fd_value(net.fd_id("Timer"), 1.0);
+  DumpOutcome out;
+  for (int i = 0; i < 1500; ++i) {
+    loop.tick();
+    const auto& p = loop.world().truth().robots[loop.robot()].pose;
+    if (out.turn_x == 0 && std::sin(p.theta) > 0.99) out.turn_x = p.x;
+  }
+  out.collisions = loop.stats().collisions;
+  for (const auto& e : loop.world().collisions())
+    std::printf("  ahead_left %.2f: %.2f s %s against %s at (%.2f, %.2f)\n", ahead_left_m, e.t, e.part.c_str(),
+                e.other.c_str(), e.x, e.y);
+  return out;
+}
+
+TEST(FloClosedLoop, DrivingOutAnEdgeInTheFrontBlindSpotIsTurnedAwayFromBySonar) {
+  const auto blind = dump_towards_an_edge(0.0);
+  ASSERT_GT(blind.turn_x, 0) << "the dump never turned to face north";
+  // The edge (x = 2.65) lies between the whisker's line and the body's side.
+  EXPECT_GT(blind.turn_x - 2.65, 0.11);
+  EXPECT_LT(blind.turn_x - 2.65, 0.17);
+  EXPECT_GE(blind.collisions, 1) << "the corner was not in the blind spot: the test shows nothing";
+  const auto seen = dump_towards_an_edge(flo::test::load_config().dump_ahead_left);
+  EXPECT_GT(flo::test::load_config().dump_ahead_left, 0.0);
+  EXPECT_EQ(seen.collisions, 0);
 }
 
 }  // namespace

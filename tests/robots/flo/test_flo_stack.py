@@ -68,17 +68,15 @@ def test_flo_stack(tmp_path):
     assert lm["recall"] >= (0.8 if long_run else 0.4)
 
     # Collisions (body or tyres against anything but the floor and cables), each named with
-    # what was touched: 0 asked. Seeds 1-3 have one, at 9.4 s, before Flo has found a wall:
-    # driving north from its start its body's front left corner meets the corner of the
-    # cabinet at (0.28, 4.0), which lies between the front left whisker (0.10 m left of the
-    # centre) and the body's side (0.18 m), where neither whisker nor sonar looks. After that
-    # none (there were 13 more while the sim's wheels were spheres standing 4 cm out of the
-    # body, against the desks' back legs).
+    # what was touched: none, as the issue asks. Seeds 1-3 had one at 9.4 s, before Flo had
+    # found a wall: driving north from its start its body's front left corner met the corner
+    # of the cabinet at (0.28, 4.0), between the front left whisker (0.10 m left of the centre)
+    # and the body's side (0.18 m), where no whisker feels; the front-left sonar's echo now
+    # turns it away (seek.ahead_left_m, dump.ahead_left_m). Flo alone, seeds 1-8: none on any.
     events = [e for e in rep["collision_events"] if e["robot"] == "flo"]
     assert len(events) == flo["collisions"]
     assert all(e["with"] and e["part"] in ("chassis", "left wheel", "right wheel") for e in events)
-    late = [e for e in events if e["t"] > 15.0]
-    assert not late, late
+    assert not events, events
 
     # Learning: the correlations keep Figure 8's signs (the learnt file is saved on stop).
     w = flo_run.learnt_correlations(os.path.join(out, "flo.learnt.yaml"))
