@@ -127,6 +127,7 @@ flo:
   known_s: 30.0
   look_s: 14.0                    # the slow circle looking for Flo during a dump
   look_far_s: 4.0                 # ...when Flo was not seen within known_s: it is far off, out of the finder's range
+  look_spares_litter: false       # ...and no look at all while litter is in view (Vacuum servoing on it): the circle turns it out of view (team seed 7, 118 s: an 88-particle pile 0.9 m off, never vacuumed). Off: team seeds 1-12, 900 s, removed 0.487 against 0.481 (paired +0.006, SE 0.044), piles seen made 10 against 20
   scan_rad_s: 0.5
   dump_timeout_s: 45.0
   place_wait_s: 3.0

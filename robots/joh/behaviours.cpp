@@ -350,7 +350,14 @@ class LookForFloCm final : public abba::CompetenceModule {
     const auto& c = bb_.cfg;
     bb_.cmd.tool = 0;
     const double now = bb_.s.t;
-    if (const auto r = c.reckon.look ? bb_.per.flo_reckoned() : std::nullopt) {
+    const auto r = c.reckon.look ? bb_.per.flo_reckoned() : std::nullopt;
+    // Flo far off and litter in view: the look would turn the litter out of view for a dump
+    // the finder cannot see from here (team seed 7: an 88-particle pile 0.9 m ahead, left).
+    if (!r && !aim_ && c.flo_look_spares_litter && bb_.per.litter_confidence() > 0.5) {
+      bb_.per.give_up_look();
+      return CmStatus::Finished;
+    }
+    if (r) {
       servo_on_flo(bb_, {r->x, r->y});
       aim_until_ = now;  // if the reckoning ends, the circle begins from here
       return CmStatus::Running;

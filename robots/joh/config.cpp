@@ -84,6 +84,7 @@ JohConfig JohConfig::load(pal::Params& p) {
   c.flo_known_s = p.get<double>("flo.known_s", c.flo_known_s);
   c.flo_look_s = p.get<double>("flo.look_s", c.flo_look_s);
   c.flo_look_far_s = p.get<double>("flo.look_far_s", c.flo_look_far_s);
+  c.flo_look_spares_litter = p.get<bool>("flo.look_spares_litter", c.flo_look_spares_litter);
   c.flo_max_turn = p.get<double>("flo.max_turn_rad_s", c.flo_max_turn);
   c.flo_scan_rad_s = p.get<double>("flo.scan_rad_s", c.flo_scan_rad_s);
   c.dump_timeout_s = p.get<double>("flo.dump_timeout_s", c.dump_timeout_s);

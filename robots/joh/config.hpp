@@ -104,6 +104,7 @@ struct JohConfig {
   double flo_known_s = 30.0;        // a pose of Flo this recent is where Joh looks for it
   double flo_look_s = 14.0;         // the slow circle looking for Flo lasts this long
   double flo_look_far_s = 14.0;     // ... when Flo was not seen within flo_known_s (far off, out of the finder's range)
+  bool flo_look_spares_litter = false;  // ... and not at all while litter is in view
   double flo_scan_rad_s = 0.5;      // turn rate of that circle
   double dump_timeout_s = 45.0;     // dump_start with no pile report: forgotten
   double place_wait_s = 3.0;        // wait this long for Flo's poses around the report's time

@@ -899,6 +899,60 @@ TEST_F(JohNetwork, ShortLookForFloThatWasNotSeenLately) {
   EXPECT_FALSE(per.flo_dumping());
 }
 
+// A dump announced while Joh servos on litter and Flo was not seen lately (far off, beyond
+// the marker finder's reach): with flo.look_spares_litter the look ends at once and Joh
+// vacuums on; without it, the look's circle turns the litter out of view.
+class JohNetworkDumpWhileVacuuming : public JohNetwork {
+ protected:
+  explicit JohNetworkDumpWhileVacuuming(bool spare)
+      : JohNetwork(config_with([spare](JohConfig& c) { c.flo_look_spares_litter = spare; })) {}
+  // Litter ahead-left seen twice, then a dump announced; the active CM 0.3 s later.
+  std::string dump_announced_while_vacuuming() {
+    vision(s_.utime);
+    run(20);
+    auto& per = brain_.perception();
+    per.on_litter(litter_at(cfg_, s_.utime, 2.0, 0.5), s_.t);
+    per.on_litter(litter_at(cfg_, s_.utime, 2.0, 0.5), s_.t);
+    EXPECT_EQ(run(30), "Vacuum");
+    per.on_radio("dump_start", {}, s_.utime, s_.t);
+    return run(30);
+  }
+};
+
+class JohNetworkLookSparesLitter : public JohNetworkDumpWhileVacuuming {
+ protected:
+  JohNetworkLookSparesLitter() : JohNetworkDumpWhileVacuuming(true) {}
+};
+
+class JohNetworkLookTakesLitter : public JohNetworkDumpWhileVacuuming {
+ protected:
+  JohNetworkLookTakesLitter() : JohNetworkDumpWhileVacuuming(false) {}
+};
+
+TEST_F(JohNetworkLookSparesLitter, AFarLookIsNotMadeWhileLitterIsInView) {
+  EXPECT_EQ(dump_announced_while_vacuuming(), "Vacuum");
+  EXPECT_GT(cmd_.w, 0.0);  // still servoing on the litter to the left
+  EXPECT_GT(cmd_.tool, 1.0);
+  EXPECT_TRUE(brain_.perception().dump_announced());
+  EXPECT_FALSE(brain_.perception().flo_dumping());
+}
+
+TEST_F(JohNetworkLookSparesLitter, FloSeenLatelyIsLookedForAsBefore) {
+  vision(s_.utime);
+  run(20);
+  auto& per = brain_.perception();
+  per.on_flo(flo_seen(s_.utime, 2.0, -0.8, 0.0), s_.t);  // one sighting: not in view
+  for (int k = 0; k < 3; ++k) stand(1.0);                 // 3 s: within flo.known_s
+  ASSERT_TRUE(per.last_flo().has_value());
+  EXPECT_EQ(dump_announced_while_vacuuming(), "LookForFlo");
+}
+
+TEST_F(JohNetworkLookTakesLitter, WithoutTheRuleTheLookLeavesTheLitter) {
+  EXPECT_EQ(dump_announced_while_vacuuming(), "LookForFlo");
+  EXPECT_EQ(cmd_.tool, 0.0);
+  EXPECT_TRUE(brain_.perception().flo_dumping());
+}
+
 TEST_F(JohNetwork, VacuumServoesOnLitterThenTrackFloDuringADump) {
   vision(s_.utime);
   run(20);
