@@ -201,7 +201,7 @@ class DumpCm final : public abba::CompetenceModule {
                                                          s.left_front.deflection, s.left_rear.deflection}) > c.whisker_touch;
         if (clear && !touch) {
           phase_ = Phase::Dump;
-        } else if (touch || bb_.sonar_min(0.0, 0.4) < c.dump_front_block || edge_ahead_left() ||
+        } else if (touch || bb_.sonar_min(0.0, 0.4) < c.dump_front_block || bb_.edge_ahead_left(c.dump_ahead_left) ||
                    travelled >= c.dump_max_travel) {
           // Blocked, or no open floor along this line: turn on the spot and go on from here.
           bb_.cmd.w = -c.dump_turn_rate;
@@ -251,11 +251,6 @@ class DumpCm final : public abba::CompetenceModule {
   }
 
  private:
-  // An edge between the front-left whisker and the body's side, seen only by the 45 deg beam
-  // (the front beam misses it): the body's corner would meet it.
-  bool edge_ahead_left() const {
-    return bb_.cfg.dump_ahead_left > 0 && bb_.sonar_min(M_PI / 4, 0.3) < bb_.cfg.dump_ahead_left;
-  }
   bool near_legs() const {
     const auto& l = bb_.wall_leg;
     return l && std::hypot(bb_.s.x - l->first, bb_.s.y - l->second) < bb_.cfg.dump_leg_distance;
@@ -285,7 +280,7 @@ class ReverseTurnCm final : public abba::CompetenceModule {
     } else if (bb_.s.t - bb_.last_wall_t < c.corner_memory_s) {
       bb_.cmd.v = c.corner_speed;
       bb_.cmd.w = c.corner_turn;
-    } else if (c.seek_ahead_left > 0 && bb_.sonar_min(M_PI / 4, 0.3) < c.seek_ahead_left) {
+    } else if (bb_.edge_ahead_left(c.seek_ahead_left)) {
       // A face across the path ahead-left, its edge maybe between the front-left whisker
       // and the body's side, where nothing else looks: turn right on the spot to bring it
       // alongside the left whiskers, as at an inner corner, before the body meets it.

@@ -45,6 +45,10 @@ struct Blackboard {
   bool left_rear_touch() const { return whisker_ok[1] && s.whiskers_valid && s.left_rear.deflection > cfg.whisker_touch; }
   // Smallest sonar range within +-half_width of a bearing (max range when none).
   double sonar_min(double bearing, double half_width) const;
+  // An echo of the front-left (45 deg) beam nearer than `limit` (0: off): an edge between the
+  // front-left whisker and the body's side, which the front beam misses and the body's
+  // corner would meet.
+  bool edge_ahead_left(double limit) const { return limit > 0 && sonar_min(M_PI / 4, 0.3) < limit; }
 };
 
 }  // namespace flo

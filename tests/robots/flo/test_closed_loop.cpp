@@ -365,8 +365,9 @@ TEST(FloClosedLoop, DrivingOutAnEdgeInTheFrontBlindSpotIsTurnedAwayFromBySonar) 
   EXPECT_GT(blind.turn_x - 2.65, 0.11);
   EXPECT_LT(blind.turn_x - 2.65, 0.17);
   EXPECT_GE(blind.collisions, 1) << "the corner was not in the blind spot: the test shows nothing";
-  const auto seen = dump_towards_an_edge(flo::test::load_config().dump_ahead_left);
-  EXPECT_GT(flo::test::load_config().dump_ahead_left, 0.0);
+  const double on = flo::test::load_config().dump_ahead_left;
+  EXPECT_GT(on, 0.0) << "on in config/flo.yaml";
+  const auto seen = dump_towards_an_edge(on);
   EXPECT_EQ(seen.collisions, 0);
 }
 

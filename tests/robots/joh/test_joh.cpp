@@ -581,6 +581,15 @@ class JohNetwork : public ::testing::Test {
     cleaning::free_space_t m = all_free(cfg_, frame_utime);
     brain_.perception().on_free_space(m, s_.t);
   }
+  // Free floor in view, then litter 2 m ahead and 0.5 m left seen twice; the active CM 0.3 s later.
+  std::string vacuum_on_litter_ahead_left() {
+    vision(s_.utime);
+    run(20);
+    auto& per = brain_.perception();
+    per.on_litter(litter_at(cfg_, s_.utime, 2.0, 0.5), s_.t);
+    per.on_litter(litter_at(cfg_, s_.utime, 2.0, 0.5), s_.t);
+    return run(30);
+  }
   // 7 s of SearchPile with nothing in view (vision every 0.1 s): its fastest forward speed
   // (a blind pass drives on).
   double search_fastest() {
@@ -906,15 +915,10 @@ class JohNetworkDumpWhileVacuuming : public JohNetwork {
  protected:
   explicit JohNetworkDumpWhileVacuuming(bool spare)
       : JohNetwork(config_with([spare](JohConfig& c) { c.flo_look_spares_litter = spare; })) {}
-  // Litter ahead-left seen twice, then a dump announced; the active CM 0.3 s later.
+  // Vacuuming on litter ahead-left, then a dump announced; the active CM 0.3 s later.
   std::string dump_announced_while_vacuuming() {
-    vision(s_.utime);
-    run(20);
-    auto& per = brain_.perception();
-    per.on_litter(litter_at(cfg_, s_.utime, 2.0, 0.5), s_.t);
-    per.on_litter(litter_at(cfg_, s_.utime, 2.0, 0.5), s_.t);
-    EXPECT_EQ(run(30), "Vacuum");
-    per.on_radio("dump_start", {}, s_.utime, s_.t);
+    EXPECT_EQ(vacuum_on_litter_ahead_left(), "Vacuum");
+    brain_.perception().on_radio("dump_start", {}, s_.utime, s_.t);
     return run(30);
   }
 };
@@ -954,12 +958,8 @@ TEST_F(JohNetworkLookTakesLitter, WithoutTheRuleTheLookLeavesTheLitter) {
 }
 
 TEST_F(JohNetwork, VacuumServoesOnLitterThenTrackFloDuringADump) {
-  vision(s_.utime);
-  run(20);
+  EXPECT_EQ(vacuum_on_litter_ahead_left(), "Vacuum");
   auto& per = brain_.perception();
-  per.on_litter(litter_at(cfg_, s_.utime, 2.0, 0.5), s_.t);
-  per.on_litter(litter_at(cfg_, s_.utime, 2.0, 0.5), s_.t);
-  EXPECT_EQ(run(30), "Vacuum");
   EXPECT_GT(cmd_.w, 0.0);             // the litter is to the left
   EXPECT_GT(cmd_.tool, 1.0);
   // Flo announces a dump and is in view: watching Flo comes first.
