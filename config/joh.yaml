@@ -25,6 +25,13 @@ vacuum:
   on_rad_s: 20.0                  # the tool motor: on above 1 rad/s
   speed_m_s: 0.18                 # approaching litter
   pass_m: 0.12                    # done when the litter is this far behind the nozzle
+  straight_m: 0.3                 # litter (or a blind pass's estimate) this near and within straight_lateral_m of the
+  straight_lateral_m: 0.06        # axis is driven straight over, not steered on (0: off): on top of it the bearing swings
+                                  # past +-90 deg and the servo turned on the spot (seed 7: 20 s, 9 cm short of a pile's
+                                  # centre). With pile.search_own_time, team seeds 1-12, 900 s, against both off: piles seen
+                                  # made and vacuumed within 180 s 14 of 18 against 9 of 18, litter removed 0.483 against
+                                  # 0.481 (paired +0.002, SE 0.063), Joh's collisions 45 against 29 (chair legs 27 against 7,
+                                  # people 2 against 12, the book 15 against 10); this alone: 8 of 14, 0.476
   pid: {kp: 2.0, ki: 0.1, kd: 0.2, i_limit: 0.5, out_limit: 1.0}   # on the bearing (rad) -> turn rate
 vision:
   stale_s: 3.0                    # no result this long: VisionOk false (results take ~1 s over 9600 bit/s)
@@ -94,6 +101,13 @@ stuck:                            # wheels turning, nothing moving (high-centred
   hold_s: 3.0
 turn_guard:                       # turning sweeps the box's corners (steer.hpp turn_guard)
   corner_m: 0.29                  # their reach from the centre: hypot(0.20 + 0.03 bumper, 0.18) (0: off)
+  echo_memory: false              # the guard also judges the remembered echoes (steer.echo_memory_s: a chair leg behind lies
+  exact: false                    # between the beams), and `exact` takes the safe way by sweeping the box (half_length_m,
+  half_length_m: 0.23             # half_width_m), not by the echo's quadrant, which is wrong off the front and rear edges
+  half_width_m: 0.18              # (the rear edge struck chair legs 12-16 cm off the axis). Both off: on, team seeds 1-12
+                                  # (with vacuum.straight_m and pile.search_own_time) struck chair legs and desks 3 times
+                                  # against 27, but people 126 against 2 (every seed: a person's echoes remembered where they
+                                  # walked hold the turns of Dodge), removed 0.476 against 0.483 (paired -0.007, SE 0.065)
   margin_m: 0.05
   speed_m_s: 0.1                  # straight away from what is beside Joh first
   away_half_width_m: 0.2          # the box's half width and 2 cm: moving along the axis, an echo beside beyond this passes
@@ -155,8 +169,15 @@ pile:
   back_off_m_s: 0.12              # nearer than the camera's blind zone: GoToPile backs off this fast to see it
   facing_rad: 0.35
   search_s: 10.0
+  search_own_time: true           # SearchPile's wait, sweep and blind pass counted on its own active time, not since it
+                                  # first began (seed 5: a dodge, a servo and a cable's escape took 19 s of it, and the look
+                                  # at a pile of 31 went straight to its end). Measured with vacuum.straight_m (see there)
   expire_s: 180.0
   done_m: 0.5
+  done_near_m: 0.0                # litter vacuumed farther than this from an estimate the camera has not placed (within
+                                  # done_m + 0.5) does not end the pile: it is looked at again (0: off). Off: with 0.25,
+                                  # team seeds 1-12 (with straight_m and search_own_time) removed 0.461 against 0.483
+                                  # (paired -0.021, SE 0.016), seen made and vacuumed in 180 s 11 of 17 against 14 of 18
   refine:                         # a target seen near a pile's estimate is that pile: the estimate moves to it (the report is
                                   # 0.05-0.5 m off; a dodge cut the servo short, and the blind pass missed the pile by 0.2 m)
     hits: 0                       # seen in this many frames (0: never). Off: with 3, team seeds 1-10 vacuumed 0.530 against
@@ -177,7 +198,8 @@ places:                           # where Joh found piles, looked at again (robo
                                   # where its Timer expired before (team runs: 13 piles at 4 places)
   on: false                       # off: Joh learnt only 1-3 places a run (a pile is seen in few frames before it is
                                   # driven over); on, team seeds 1-12 vacuumed a mean of 0.408 (min_hits 3) and 0.386
-                                  # (min_hits 2) against 0.431 off; seed 11's Flo was caught among chairs both times
+                                  # (min_hits 2) against 0.431 off; seed 11's Flo was caught among chairs both times.
+                                  # 2026-12-24, with vacuum.straight_m: 0.398 against 0.476 (paired -0.079, SE 0.042)
   min_hits: 3                     # a target vacuumed that was once seen in this many frames was a pile
   merge_m: 1.0                    # a find this near a known place is that place (re-anchored there: odometry drifts)
   revisit_s: 150.0                # looked at again this long after the last find or look

@@ -133,6 +133,15 @@ class WanderCm final : public abba::CompetenceModule {
   bool have_goal_ = false;
 };
 
+// Litter at b (Joh's frame) this near and nearly in line with the nozzle (at the centre) is
+// driven straight over: a bearing this near swings past +-90 deg as the litter passes under
+// the box, and the servo turned on the spot on top of a pile (team seed 7, 417-437 s: a blind
+// pass stopped 9 cm short of a pile's centre and turned for 20 s, 44 of its 75 particles taken,
+// the rest beyond the nozzle's reach).
+bool drive_straight_over(const Point& b, const JohConfig& c) {
+  return c.vacuum_straight_m > 0 && std::hypot(b.x, b.y) < c.vacuum_straight_m && std::abs(b.y) < c.vacuum_straight_lateral_m;
+}
+
 // Vacuum: servo on the interest operator's litter (its image position to the floor, kept
 // in odometry once it leaves the view under the robot) with the PID on the bearing, vacuum
 // on, until it has driven over it.
@@ -154,17 +163,29 @@ class VacuumCm final : public abba::CompetenceModule {
       // Driven over it (or past it): done. Near an announced pile, that pile is done; once the
       // camera has placed the pile (sighted), only the litter there is it (seed 7: a particle
       // 0.7 m off, driven over, ended the look for a pile of 76 beside it).
-      if (PileEstimate* p = bb_.per.pile(); p && distance(p->p, t->p) < c.pile_done_m + (p->sighted ? 0.0 : 0.5))
-        bb_.per.pile_finished(p->id, true);
+      if (PileEstimate* p = bb_.per.pile(); p && distance(p->p, t->p) < c.pile_done_m + (p->sighted ? 0.0 : 0.5)) {
+        // Litter that far from an estimate the camera has not placed may be a particle beside
+        // the pile (team seed 7, 225 s: one 0.31 m off ended the look for a pile of 51, never
+        // vacuumed): the pile is looked at again from where the camera sees it, no blind pass.
+        const bool beside = c.pile_done_near_m > 0 && !p->sighted && !p->look_back && !p->place &&
+                            distance(p->p, t->p) > c.pile_done_near_m;
+        if (beside) bb_.per.pile_recheck(p->id);
+        else bb_.per.pile_finished(p->id, true);
+      }
       if (c.look_back_hits > 0 && t->hits >= c.look_back_hits) bb_.per.look_back_at(t->p);
       if (t->max_hits >= c.places.min_hits) bb_.per.pile_taken(t->p);
       bb_.per.target_done(t->id);
       return CmStatus::Finished;
     }
     const double e = std::atan2(b.y, b.x);
-    bb_.cmd.w = pid_.update(e, bb_.s.t > 0 ? c.control_dt : 0.01);
-    const double slow = std::abs(e) > 0.6 ? 0.0 : std::cos(e);
-    bb_.cmd.v = c.vacuum_speed * slow;
+    if (drive_straight_over(b, c)) {
+      bb_.cmd.w = 0;
+      bb_.cmd.v = c.vacuum_speed;
+    } else {
+      bb_.cmd.w = pid_.update(e, bb_.s.t > 0 ? c.control_dt : 0.01);
+      const double slow = std::abs(e) > 0.6 ? 0.0 : std::cos(e);
+      bb_.cmd.v = c.vacuum_speed * slow;
+    }
     // Something solid right in front (not the litter, which the sonar does not see): stop.
     const auto sp = sonar_points(bb_.s.sonar);
     if (clearance(sp, 0.0, c.half_width) < 0.25) bb_.cmd.v = 0;
@@ -431,14 +452,20 @@ class SearchPileCm final : public abba::CompetenceModule {
   explicit SearchPileCm(Blackboard& bb) : bb_(bb) {}
   void activate(CmContext&) override {
     PileEstimate* p = bb_.per.pile();
-    if (!p || p->id != pile_) start_ = bb_.s.t, pile_ = p ? p->id : -1;
+    if (!p || p->id != pile_) start_ = bb_.s.t, elapsed_ = 0, pile_ = p ? p->id : -1;
+    last_t_ = bb_.s.t;
   }
   CmStatus iterate(CmContext&) override {
     const auto& c = bb_.cfg;
     bb_.cmd.tool = c.vacuum_rad_s;
     PileEstimate* p = bb_.per.pile();
     if (!p) return CmStatus::Finished;
-    const double dt = bb_.s.t - start_;
+    // Its own time with this pile: the look is not cut short by what came between (team seed
+    // 5, 208-229 s: a dodge, a servo and an escape from a cable took 19 s of it, and back at
+    // 1.4 m from a pile of 31 the look went straight to its end, with no wait and no sweep).
+    elapsed_ += std::clamp(bb_.s.t - last_t_, 0.0, 0.1);
+    last_t_ = bb_.s.t;
+    const double dt = c.search_own_time ? elapsed_ : bb_.s.t - start_;
     const Point b = to_local(bb_.per.pose(), p->p);
     const double e = std::atan2(b.y, b.x);
     if (dt < 3.0) {
@@ -456,13 +483,14 @@ class SearchPileCm final : public abba::CompetenceModule {
         bb_.per.pile_finished(p->id, false);
         return CmStatus::Finished;
       }
-      bb_.cmd.w = std::clamp(1.5 * e, -c.max_turn, c.max_turn);
-      bb_.cmd.v = std::abs(e) < 0.5 ? c.vacuum_speed : 0.0;
+      const bool straight = drive_straight_over(b, c);
+      bb_.cmd.w = straight ? 0.0 : std::clamp(1.5 * e, -c.max_turn, c.max_turn);
+      bb_.cmd.v = straight || std::abs(e) < 0.5 ? c.vacuum_speed : 0.0;
       if (clearance(sonar_points(bb_.s.sonar), 0.0, c.half_width) < 0.3) {
         bb_.per.pile_finished(p->id, false);
         return CmStatus::Finished;
       }
-      if (bb_.s.t - start_ > c.pile_search_s * 3) {
+      if (dt > c.pile_search_s * 3) {
         bb_.per.pile_finished(p->id, false);
         return CmStatus::Finished;
       }
@@ -472,7 +500,7 @@ class SearchPileCm final : public abba::CompetenceModule {
 
  private:
   Blackboard& bb_;
-  double start_ = 0;
+  double start_ = 0, elapsed_ = 0, last_t_ = 0;  // the look's first start; its own active time
   int pile_ = -1;
 };
 

@@ -82,6 +82,12 @@ struct Blackboard {
   // scan and, with the memory, every remembered echo. (The last scan's echoes are among the
   // remembered ones too; dropping its direct copy changes the runs through rounding alone:
   // team seed 1 removed 0.2875 instead of 0.7375, so the figures measured keep it.)
+  // The remembered echoes (steer.echo_memory_s) in the robot frame now.
+  std::vector<Point> remembered_echoes() const {
+    std::vector<Point> o;
+    for (const auto& e : echoes) o.push_back(to_local(per.pose(), e.second));
+    return o;
+  }
   std::vector<Point> obstacles() const {
     std::vector<Point> o = per.vision_ok() ? per.obstacles_body() : std::vector<Point>{};
     const auto sp = sonar_points(s.sonar);

@@ -32,7 +32,8 @@ Command Brain::step(const Sensors& s) {
   net_->tick();
   // The active CM's turn is guarded unless it said otherwise (Command::guard_turn).
   if (bb_.cmd.guard_turn) {
-    const auto g = turn_guard(s.sonar, bb_.cmd.v, bb_.cmd.w, bb_.cfg);
+    const auto g = turn_guard(s.sonar, bb_.cmd.v, bb_.cmd.w, bb_.cfg,
+                              bb_.cfg.turn_echo_memory ? bb_.remembered_echoes() : std::vector<Point>{});
     bb_.cmd.v = g.v, bb_.cmd.w = g.w;
     bb_.turns_held += g.held;
   }

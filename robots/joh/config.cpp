@@ -50,6 +50,9 @@ JohConfig JohConfig::load(pal::Params& p) {
   c.pid.out_limit = p.get<double>("vacuum.pid.out_limit", c.pid.out_limit);
   c.vacuum_speed = p.get<double>("vacuum.speed_m_s", c.vacuum_speed);
   c.vacuum_pass_m = p.get<double>("vacuum.pass_m", c.vacuum_pass_m);
+  c.search_own_time = p.get<bool>("pile.search_own_time", c.search_own_time);
+  c.vacuum_straight_m = p.get<double>("vacuum.straight_m", c.vacuum_straight_m);
+  c.vacuum_straight_lateral_m = p.get<double>("vacuum.straight_lateral_m", c.vacuum_straight_lateral_m);
   c.litter_merge_m = p.get<double>("litter.merge_m", c.litter_merge_m);
   c.litter_min_strength = p.get<double>("litter.min_strength", c.litter_min_strength);
   c.litter_max_range_m = p.get<double>("litter.max_range_m", c.litter_max_range_m);
@@ -75,6 +78,10 @@ JohConfig JohConfig::load(pal::Params& p) {
   c.approach_near_scans = p.get<int>("dodge.near_scans", c.approach_near_scans);
   c.dodge_hold_s = p.get<double>("dodge.hold_s", c.dodge_hold_s);
   c.turn_corner_m = p.get<double>("turn_guard.corner_m", c.turn_corner_m);
+  c.turn_echo_memory = p.get<bool>("turn_guard.echo_memory", c.turn_echo_memory);
+  c.turn_exact = p.get<bool>("turn_guard.exact", c.turn_exact);
+  c.turn_half_length_m = p.get<double>("turn_guard.half_length_m", c.turn_half_length_m);
+  c.turn_half_width_m = p.get<double>("turn_guard.half_width_m", c.turn_half_width_m);
   c.turn_margin_m = p.get<double>("turn_guard.margin_m", c.turn_margin_m);
   c.turn_away_speed = p.get<double>("turn_guard.speed_m_s", c.turn_away_speed);
   c.turn_away_half_width = p.get<double>("turn_guard.away_half_width_m", c.turn_away_half_width);
@@ -114,6 +121,7 @@ JohConfig JohConfig::load(pal::Params& p) {
   c.pile_search_s = p.get<double>("pile.search_s", c.pile_search_s);
   c.pile_expire_s = p.get<double>("pile.expire_s", c.pile_expire_s);
   c.pile_done_m = p.get<double>("pile.done_m", c.pile_done_m);
+  c.pile_done_near_m = p.get<double>("pile.done_near_m", c.pile_done_near_m);
   c.pile_refine_hits = p.get<int>("pile.refine.hits", c.pile_refine_hits);
   c.pile_refine_m = p.get<double>("pile.refine.near_m", c.pile_refine_m);
   c.pile_refine_seen_m = p.get<double>("pile.refine.near_seen_m", c.pile_refine_seen_m);
@@ -128,7 +136,7 @@ JohConfig JohConfig::load(pal::Params& p) {
   c.radio.max_tries = p.get<int>("radio.max_tries", c.radio.max_tries);
   for (const char* k : {"steer.speed_m_s", "steer.half_width_m", "vacuum.speed_m_s", "litter.merge_m", "radio.retry_s",
                         "vision.stale_s", "bump.hold_s", "look.cell_m", "look.extent_m", "look.replan_s", "bump.turn_s",
-                        "pile.back_off_m_s", "pile.look_back.view_m", "places.merge_m", "places.revisit_s",
+                        "pile.back_off_m_s", "turn_guard.half_length_m", "turn_guard.half_width_m", "pile.look_back.view_m", "places.merge_m", "places.revisit_s",
                         "places.expire_s", "pile.refine.near_m", "pile.refine.near_seen_m", "flo.reckon.spell_s", "flo.reckon.max_age_s", "flo.reckon.max_gap_s"})
     if (p.has(k)) p.get_positive(k, 1.0);
   if (c.litter_miss_every_s < 0)
@@ -140,6 +148,15 @@ JohConfig JohConfig::load(pal::Params& p) {
     throw pal::Error("{}: key 'dodge.scans': must be >= 1, got {}", p.where("dodge.scans"), c.approach_scans);
   if (c.pile_refine_hits < 0)
     throw pal::Error("{}: key 'pile.refine.hits': must be >= 0, got {}", p.where("pile.refine.hits"), c.pile_refine_hits);
+  if (c.pile_done_near_m < 0)
+    throw pal::Error("{}: key 'pile.done_near_m': must be >= 0 (0: off), got {}", p.where("pile.done_near_m"),
+                     c.pile_done_near_m);
+  if (c.vacuum_straight_m < 0)
+    throw pal::Error("{}: key 'vacuum.straight_m': must be >= 0 (0: off), got {}", p.where("vacuum.straight_m"),
+                     c.vacuum_straight_m);
+  if (c.vacuum_straight_m > 0 && c.vacuum_straight_lateral_m <= 0)
+    throw pal::Error("{}: key 'vacuum.straight_lateral_m': must be > 0, got {}", p.where("vacuum.straight_lateral_m"),
+                     c.vacuum_straight_lateral_m);
   if (c.reverse_clear_m < 0)
     throw pal::Error("{}: key 'turn_guard.reverse_clear_m': must be >= 0 (0: off), got {}",
                      p.where("turn_guard.reverse_clear_m"), c.reverse_clear_m);

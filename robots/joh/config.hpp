@@ -60,6 +60,9 @@ struct JohConfig {
   PidGains pid;
   double vacuum_speed = 0.18;       // m/s approaching litter
   double vacuum_pass_m = 0.12;      // done when the target is this far behind the nozzle
+  bool search_own_time = false;     // SearchPile's wait, sweep and blind pass on its own active time (pile.search_own_time)
+  double vacuum_straight_m = 0.0;   // litter (or a blind pass's estimate) this near and nearly ahead is driven
+  double vacuum_straight_lateral_m = 0.06;  // straight over (0: off), not steered on: see VacuumCm
   double litter_merge_m = 0.35;     // detections this close are the same pile
   double litter_min_strength = 0.25;
   double litter_max_range_m = 3.0;
@@ -88,6 +91,10 @@ struct JohConfig {
   // A turn sweeps the box's corners out to corner_m from the centre: with an echo beside
   // Joh within that (and the margin), it first moves straight away (turn_guard, steer.hpp).
   double turn_corner_m = 0.29;      // hypot(0.20 + 0.03, 0.18); 0: off
+  bool turn_echo_memory = false;    // the guard judges the remembered echoes (steer.echo_memory_s) too
+  bool turn_exact = false;          // the safe way by sweeping the box, not by the echo's quadrant
+  double turn_half_length_m = 0.23; // the box swept: 0.20 + the bumper's 0.03
+  double turn_half_width_m = 0.18;
   double turn_margin_m = 0.05;
   double turn_away_speed = 0.1;     // m/s
   double turn_away_half_width = 0.2;  // m: the box's (0.18) and a margin: along the axis, what is beside beyond this passes
@@ -126,6 +133,7 @@ struct JohConfig {
   double pile_search_s = 10.0;      // at the pile: look, then sweep; then a blind pass
   double pile_expire_s = 180.0;
   double pile_done_m = 0.5;         // a vacuumed target this close to a pile estimate finishes it
+  double pile_done_near_m = 0.0;    // ...but one the camera has not placed, from litter farther than this: looked at again (0: off)
   int pile_refine_hits = 3;         // a target seen in this many frames near a pile's estimate is that pile: the
                                     // estimate moves to it (0: never)
   double pile_refine_m = 0.8;       // ...near: within this of where the estimate was first placed (reckoned, a place)

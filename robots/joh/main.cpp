@@ -86,6 +86,7 @@ int main(int argc, char** argv) {
     c("turns_held", [&] { return static_cast<double>(brain->blackboard().turns_held); });
     c("reverses_held", [&] { return static_cast<double>(brain->blackboard().reverses_held); });
     c("look_backs", [&per] { return static_cast<double>(per.look_backs); });
+    c("pile_rechecks", [&per] { return static_cast<double>(per.pile_rechecks); });
     c("piles_sighted", [&per] { return static_cast<double>(per.piles_sighted); });
     c("pile_places_learnt", [&per] { return static_cast<double>(per.pile_places().learnt); });
     c("pile_places_forgotten", [&per] { return static_cast<double>(per.pile_places().forgotten); });

@@ -397,6 +397,11 @@ void Perception::pile_finished(int id, bool vacuumed) {
     }
 }
 
+void Perception::pile_recheck(int id) {
+  for (auto& p : piles_)
+    if (p.id == id && !p.done) p.look_back = true, p.backing = false, p.placed_t = now_, ++pile_rechecks;
+}
+
 void Perception::pile_taken(const Point& p) { places_.found(p, now_); }
 
 void Perception::look_back_at(const Point& p) {

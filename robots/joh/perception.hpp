@@ -107,6 +107,8 @@ class Perception {
   PileEstimate* pile();                // the oldest pending estimate (Flo's and look backs before revisits)
   const std::vector<PileEstimate>& piles() const { return piles_; }
   void pile_finished(int id, bool vacuumed);
+  // The pile is not done but to be looked at again from the view distance (as a look back).
+  void pile_recheck(int id);
   // A pile just driven over (its target seen in `hits` frames): one pass of the nozzle
   // misses what lay beside its track, so look at the place again from where the camera
   // sees it (GoToPile, SearchPile), unless it was looked back at lately.
@@ -120,7 +122,7 @@ class Perception {
   // Counters (health, report).
   int64_t dumps_announced = 0, piles_announced = 0, piles_placed = 0, piles_unplaced = 0, piles_claimed = 0,
           piles_abandoned = 0, litter_msgs = 0, free_space_msgs = 0, flo_msgs = 0, flo_visible_msgs = 0, flo_rejected_msgs = 0,
-          stale_results = 0, look_backs = 0, piles_reckoned = 0, flo_odometry_msgs = 0;
+          stale_results = 0, look_backs = 0, piles_reckoned = 0, flo_odometry_msgs = 0, pile_rechecks = 0;
   // Pile estimates the camera has placed (pile.refine), and the last one: its id and how far
   // the camera's pile was from where the estimate had been placed.
   int64_t piles_sighted = 0;

@@ -67,17 +67,39 @@ std::optional<NearEcho> nearest_echo(const SonarScan& s, double within, bool beh
   return best;
 }
 
-TurnGuarded turn_guard(const SonarScan& s, double v, double w, const JohConfig& c) {
+double sweep_contact_deg(const Point& p, double dir, const JohConfig& c) {
+  const double hx = c.turn_half_length_m + 0.02, hy = c.turn_half_width_m + 0.02;
+  for (int a = 0; a < 90; ++a) {
+    // The box turned dir * a is the point turned -dir * a in the box's frame.
+    const double t = -dir * a * M_PI / 180, x = std::cos(t) * p.x - std::sin(t) * p.y, y = std::sin(t) * p.x + std::cos(t) * p.y;
+    if (std::abs(x) <= hx && std::abs(y) <= hy) return a;
+  }
+  return 90;
+}
+
+TurnGuarded turn_guard(const SonarScan& s, double v, double w, const JohConfig& c, const std::vector<Point>& remembered) {
   TurnGuarded g{v, w, false};
   if (c.turn_corner_m <= 0 || std::abs(w) < 0.05 || !s.valid) return g;
-  const auto near = nearest_echo(s, c.turn_corner_m + c.turn_margin_m);
+  auto near = nearest_echo(s, c.turn_corner_m + c.turn_margin_m);
+  for (const auto& p : remembered)
+    if (const double d = std::hypot(p.x, p.y); d < (near ? near->distance : c.turn_corner_m + c.turn_margin_m))
+      near = NearEcho{d, std::atan2(p.y, p.x)};
   if (!near) return g;
   const double bearing = near->bearing;
   // The corner nearest it swings away from it turning one way: right for something ahead
   // of the axle on the left (or behind it on the right), left otherwise. Beside the axle
   // either way brings a corner round.
   const double side = std::sin(bearing) * std::cos(bearing);
-  const double safe = std::abs(side) < 0.1 ? 0.0 : side > 0 ? -1.0 : 1.0;
+  double safe = std::abs(side) < 0.1 ? 0.0 : side > 0 ? -1.0 : 1.0;
+  if (c.turn_exact) {
+    // That holds beside the box; off its front or rear edge it is the other way round (the
+    // rear edge's corner turns into what lies behind the edge: team seed 12, 156-168 s, the
+    // rear edge struck a chair's legs 12-16 cm off the axis). The way that meets it later.
+    const Point at{near->distance * std::cos(bearing), near->distance * std::sin(bearing)};
+    const double left = sweep_contact_deg(at, 1.0, c), right = sweep_contact_deg(at, -1.0, c);
+    if (left >= 90 && right >= 90) return g;
+    safe = left > right + 5 ? 1.0 : right > left + 5 ? -1.0 : 0.0;
+  }
   if (safe * w > 0) return g;
   g.held = true;
   g.w = 0;
@@ -85,7 +107,8 @@ TurnGuarded turn_guard(const SonarScan& s, double v, double w, const JohConfig& 
   // behind it; from one beside the axle, whichever way is open. The way is judged for the
   // box itself (steering's corridor is wider: an echo beside the axle closed both ways, and
   // Joh stood still beside a desk leg for 700 s of team seed 2).
-  const auto pts = sonar_points(s);
+  auto pts = sonar_points(s);
+  pts.insert(pts.end(), remembered.begin(), remembered.end());
   const bool fwd = clearance(pts, 0.0, c.turn_away_half_width) > 0.3;
   const bool back = clearance(pts, M_PI, c.turn_away_half_width) > 0.3;
   const double along = std::cos(bearing);

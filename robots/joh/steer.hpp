@@ -54,6 +54,13 @@ struct TurnGuarded {
   double v = 0, w = 0;
   bool held = false;  // the turn was held
 };
-TurnGuarded turn_guard(const SonarScan& s, double v, double w, const JohConfig& c);
+// How far (deg, 0-89; 90: not within a quarter turn) the box turns, dir +1 left or -1 right,
+// before p (robot frame) is within 2 cm of it (turn_guard.half_length_m, half_width_m).
+double sweep_contact_deg(const Point& p, double dir, const JohConfig& c);
+
+// `remembered`: echoes of earlier scans in the robot frame (turn_guard.echo_memory): a chair
+// leg behind lies between the beams, and the rear beam hears it only as it sweeps past.
+TurnGuarded turn_guard(const SonarScan& s, double v, double w, const JohConfig& c,
+                       const std::vector<Point>& remembered = {});
 
 }  // namespace joh

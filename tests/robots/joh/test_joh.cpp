@@ -164,6 +164,54 @@ TEST(Steer, ATurnWaitsForWhatStandsBesideAndJohMovesStraightAwayFirst) {
 }
 
 
+// A chair leg behind on the left, heard by the rear beam a scan ago and between the beams
+// now (team seed 12, 156-168 s: Joh turning on the spot in GoToPile and Dodge struck the legs
+// of a chair behind it four times, its rear beam reading 0.05 m now and then).
+TEST(Steer, ATurnWaitsForAnEchoRememberedBehindThatTheScanNoLongerHears) {
+  JohConfig c = config();
+  c.turn_corner_m = 0.29, c.turn_margin_m = 0.05, c.turn_away_speed = 0.1, c.turn_exact = true;
+  const std::vector<double> a = {0, M_PI / 4, M_PI / 2, 3 * M_PI / 4, M_PI, 5 * M_PI / 4, 3 * M_PI / 2, 7 * M_PI / 4};
+  const SonarScan clear{true, a, std::vector<double>(8, 3.0), 3.0, 0.2};
+  const std::vector<Point> leg = {{-0.26, 0.08}};  // 0.27 m from the centre, 163 deg
+  EXPECT_FALSE(turn_guard(clear, 0.0, 0.8, c).held);  // the scan alone: nothing near
+  // Remembered: a left turn swings the rear left corner into it; Joh drives on first.
+  auto g = turn_guard(clear, 0.0, 0.8, c, leg);
+  EXPECT_TRUE(g.held);
+  EXPECT_EQ(g.w, 0.0);
+  EXPECT_DOUBLE_EQ(g.v, 0.1);
+  EXPECT_FALSE(turn_guard(clear, 0.0, -0.8, c, leg).held);  // a right turn swings it away
+  // Remembered farther than the corners' sweep: no matter.
+  EXPECT_FALSE(turn_guard(clear, 0.0, 0.8, c, {{-0.40, 0.10}}).held);
+  // With something remembered just ahead of the box too, there is no way on: the freeing turn.
+  g = turn_guard(clear, 0.0, 0.8, c, {{-0.26, 0.08}, {0.28, 0.0}});
+  EXPECT_EQ(g.v, 0.0);
+  EXPECT_DOUBLE_EQ(g.w, -0.8);
+}
+
+// Which way is safe, by the echo's quadrant and by sweeping the box (turn_guard.exact).
+TEST(Steer, OffTheRearEdgeTheSafeTurnIsTheOtherWayThanBesideTheBox) {
+  JohConfig c = config();
+  c.turn_corner_m = 0.29, c.turn_margin_m = 0.05, c.turn_away_speed = 0.1;
+  const std::vector<double> a = {0, M_PI / 4, M_PI / 2, 3 * M_PI / 4, M_PI, 5 * M_PI / 4, 3 * M_PI / 2, 7 * M_PI / 4};
+  const SonarScan clear{true, a, std::vector<double>(8, 3.0), 3.0, 0.2};
+  const std::vector<Point> behind_edge = {{-0.26, 0.08}}, beside = {{-0.12, 0.24}};  // 163 and 117 deg
+  // The box turned left meets the one behind its rear edge within a few degrees, right not for 30.
+  EXPECT_LT(sweep_contact_deg(behind_edge[0], 1.0, c), 20.0);
+  EXPECT_GT(sweep_contact_deg(behind_edge[0], -1.0, c), 30.0);
+  EXPECT_LT(sweep_contact_deg(beside[0], -1.0, c), sweep_contact_deg(beside[0], 1.0, c));
+  EXPECT_EQ(sweep_contact_deg({-0.60, 0.0}, 1.0, c), 90.0);
+  // The quadrant: behind on the left, a left turn is taken for safe, also off the rear edge.
+  EXPECT_FALSE(turn_guard(clear, 0.0, 0.8, c, behind_edge).held);
+  EXPECT_TRUE(turn_guard(clear, 0.0, -0.8, c, behind_edge).held);
+  EXPECT_FALSE(turn_guard(clear, 0.0, 0.8, c, beside).held);
+  // The sweep: beside the box the same; off its rear edge the other way round.
+  c.turn_exact = true;
+  EXPECT_TRUE(turn_guard(clear, 0.0, 0.8, c, behind_edge).held);
+  EXPECT_FALSE(turn_guard(clear, 0.0, -0.8, c, behind_edge).held);
+  EXPECT_FALSE(turn_guard(clear, 0.0, 0.8, c, beside).held);
+  EXPECT_TRUE(turn_guard(clear, 0.0, -0.8, c, beside).held);
+}
+
 TEST(Perception, LitterPlacedWithThePoseOfItsFrame) {
   const JohConfig c = config();
   Perception per(c);
@@ -981,6 +1029,61 @@ TEST_F(JohNetwork, VacuumServoesOnLitterThenTrackFloDuringADump) {
   EXPECT_EQ(run(450), "GoToPile");
 }
 
+// vacuum.straight_m (robots/joh/behaviours.cpp drive_straight_over), on and off.
+class JohNetworkStraightOver : public JohNetwork, public ::testing::WithParamInterface<double> {
+ protected:
+  JohNetworkStraightOver() : JohNetwork(config_with([](JohConfig& c) { c.vacuum_straight_m = GetParam(); })) {}
+  // Litter seen 2 m ahead and `left` m left, Vacuum servoing on it; then Joh (standing in for
+  // its travel) set at (x, y) facing along its path: the active CM a tick later.
+  std::string vacuuming_at(double x, double y = -0.01, double left = 0.01) {
+    vision(s_.utime);
+    run(20);
+    auto& per = brain_.perception();
+    per.on_litter(litter_at(cfg_, s_.utime, 2.0, left), s_.t);
+    per.on_litter(litter_at(cfg_, s_.utime, 2.0, left), s_.t);
+    EXPECT_EQ(run(30), "Vacuum");
+    s_.odo = {x, y, 0.0};
+    return run(1);
+  }
+};
+
+TEST_P(JohNetworkStraightOver, LitterAboutToPassUnderTheNozzleIsDrivenStraightOver) {
+  EXPECT_EQ(vacuuming_at(1.85), "Vacuum");  // 15 cm ahead, 2 cm left
+  if (GetParam() > 0.0) {
+    EXPECT_EQ(cmd_.w, 0.0);
+    EXPECT_NEAR(cmd_.v, cfg_.vacuum_speed, 1e-9);
+  } else {
+    EXPECT_GT(cmd_.w, 0.0);  // the servo steers on its 8 deg bearing
+  }
+}
+
+TEST_P(JohNetworkStraightOver, LitterUnderTheCentreIsDrivenOverNotTurnedOnTheSpot) {
+  // 1 cm behind the centre, 2 cm left: its bearing is 117 deg.
+  EXPECT_EQ(vacuuming_at(2.01), "Vacuum");
+  if (GetParam() > 0.0) {
+    EXPECT_EQ(cmd_.w, 0.0);
+    EXPECT_GT(cmd_.v, 0.0);
+    s_.odo = {2.0 + cfg_.vacuum_pass_m + 0.02, -0.01, 0.0};  // driven on: past it, done
+    run(1);
+    EXPECT_EQ(brain_.perception().target(), nullptr);
+    EXPECT_NE(run(20), "Vacuum");
+  } else {
+    EXPECT_EQ(cmd_.v, 0.0);  // turning on the spot on top of it (team seed 7, 417 s)
+    EXPECT_GT(std::abs(cmd_.w), 0.1);
+  }
+}
+
+TEST_P(JohNetworkStraightOver, LitterBesideTheNozzleIsStillSteeredOn) {
+  EXPECT_EQ(vacuuming_at(1.9, 0.0, 0.2), "Vacuum");  // 10 cm ahead, 20 cm left: beyond the straight lane
+  EXPECT_GT(cmd_.w, 0.1);
+}
+
+INSTANTIATE_TEST_SUITE_P(OnAndOff, JohNetworkStraightOver, ::testing::Values(0.3, 0.0));
+
+TEST(JohConfigVacuum, ANegativeStraightDistanceIsNamed) {
+  expect_named_error(joh_yaml_text(), "pass_m: 0.12", "pass_m: 0.12\n  straight_m: -0.1", "vacuum.straight_m", "vacuum:");
+}
+
 TEST_F(JohNetwork, ALookBackIsLookedAtFromWhereTheCameraFindsAPile) {
   vision(s_.utime);
   run(20);
@@ -1030,6 +1133,121 @@ TEST_F(JohNetworkPlaces, APlaceWhereAPileWasTakenIsVisitedAgainWhenDueWithNoBlin
   ASSERT_EQ(per.pile_places().places().size(), 1u);
   EXPECT_EQ(per.pile_places().places()[0].misses, 1);
 }
+
+// pile.done_near_m (on and off): a pile Flo reported, the camera has not placed it, and Joh
+// vacuums litter 0.45 m from its estimate.
+class JohNetworkDoneNear : public JohNetwork, public ::testing::WithParamInterface<double> {
+ protected:
+  JohNetworkDoneNear() : JohNetwork(config_with([](JohConfig& c) { c.pile_done_near_m = GetParam(); })) {}
+  // Flo 2 m ahead, 0.8 m right, seen as it reports the pile 0.3 m behind it: at (1.7, -0.8).
+  void place_pile_ahead_right() {
+    vision(s_.utime);
+    run(20);
+    auto& per = brain_.perception();
+    per.on_radio("dump_start", {}, s_.utime, s_.t);
+    per.on_flo(flo_seen(s_.utime - 100'000, 2.0, -0.8, 0.0), s_.t);
+    per.on_flo(flo_seen(s_.utime, 2.0, -0.8, 0.0), s_.t);
+    run(30);
+    const int64_t report = s_.utime;
+    per.on_radio("pile", pile_bytes(-0.3f, 0.0f), report, s_.t);
+    vision(s_.utime);
+    run(60);
+    per.on_flo(flo_seen(report + 500'000, 2.0, -0.8, 0.0), s_.t);  // a sighting after the report
+    run(10);
+  }
+};
+
+TEST_P(JohNetworkDoneNear, LitterBesideAnEstimateNotPlacedByTheCameraSendsJohToLookAgain) {
+  place_pile_ahead_right();
+  auto& per = brain_.perception();
+  ASSERT_EQ(per.piles_placed, 1);
+  ASSERT_NE(per.pile(), nullptr);
+  const int id = per.pile()->id;
+  EXPECT_NEAR(per.pile()->p.x, 1.7, 0.02);
+  EXPECT_NEAR(per.pile()->p.y, -0.8, 0.02);
+  // Litter 0.45 m left of it, servoed on and driven over.
+  vision(s_.utime);
+  per.on_litter(litter_at(cfg_, s_.utime, 1.7, -0.35), s_.t);
+  per.on_litter(litter_at(cfg_, s_.utime, 1.7, -0.35), s_.t);
+  ASSERT_EQ(run(30), "Vacuum");
+  s_.odo = {1.7 + cfg_.vacuum_pass_m + 0.02, -0.35, 0.0};
+  run(1);
+  EXPECT_EQ(per.targets().size(), 0u);
+  if (GetParam() > 0) {
+    ASSERT_NE(per.pile(), nullptr);  // not done: to be looked at again, with no blind pass
+    EXPECT_EQ(per.pile()->id, id);
+    EXPECT_TRUE(per.pile()->look_back);
+    EXPECT_EQ(per.pile_rechecks, 1);
+    vision(s_.utime);
+    EXPECT_EQ(run(30), "GoToPile");
+    EXPECT_LT(cmd_.w, 0.0);  // inside the blind zone, behind on the right: turning to face it, to back off
+  } else {
+    EXPECT_EQ(per.pile(), nullptr);  // taken for the pile
+    EXPECT_EQ(per.piles_claimed, 1);
+  }
+}
+
+TEST_P(JohNetworkDoneNear, LitterOnTheEstimateFinishesThePile) {
+  place_pile_ahead_right();
+  auto& per = brain_.perception();
+  ASSERT_EQ(per.piles_placed, 1);
+  vision(s_.utime);
+  per.on_litter(litter_at(cfg_, s_.utime, 1.75, -0.75), s_.t);  // 7 cm off the estimate
+  per.on_litter(litter_at(cfg_, s_.utime, 1.75, -0.75), s_.t);
+  ASSERT_EQ(run(30), "Vacuum");
+  s_.odo = {1.75 + cfg_.vacuum_pass_m + 0.02, -0.75, 0.0};
+  run(1);
+  EXPECT_EQ(per.pile(), nullptr);
+  EXPECT_EQ(per.piles_claimed, 1);
+  EXPECT_EQ(per.pile_rechecks, 0);
+}
+
+INSTANTIATE_TEST_SUITE_P(OnAndOff, JohNetworkDoneNear, ::testing::Values(0.25, 0.0));
+
+TEST(JohConfigPile, ANegativeDoneNearIsNamed) {
+  expect_named_error(joh_yaml_text(), "done_m: 0.5", "done_m: 0.5\n  done_near_m: -1", "pile.done_near_m", "pile:");
+}
+
+// pile.search_own_time (on and off): SearchPile's look at a place, cut into by a servo on
+// other litter for 6 s.
+class JohNetworkSearchTime : public JohNetwork, public ::testing::WithParamInterface<bool> {
+ protected:
+  JohNetworkSearchTime() : JohNetwork(config_with([](JohConfig& c) {
+    c.places.on = true;
+    c.search_own_time = GetParam();
+  })) {}
+};
+
+TEST_P(JohNetworkSearchTime, ALookCutIntoKeepsItsOwnTimeWhenSet) {
+  vision(s_.utime);
+  run(20);
+  auto& per = brain_.perception();
+  per.pile_taken({3.0, 0.0});
+  stand(cfg_.places.revisit_s + 1);
+  s_.odo = {3.0 - cfg_.pile_view_m + 0.05, 0.0, 0.0};  // at the viewpoint
+  vision(s_.utime);
+  ASSERT_EQ(run(100), "SearchPile");                  // 1 s of the look
+  for (int k = 0; k < 12; ++k) {                      // 6 s: litter to the right, seen again and again
+    vision(s_.utime);
+    per.on_litter(litter_at(cfg_, s_.utime, 2.0, -0.8), s_.t);
+    per.on_litter(litter_at(cfg_, s_.utime, 2.0, -0.8), s_.t);
+    EXPECT_EQ(run(50), "Vacuum");
+  }
+  // The litter is gone from view; back to the place's look after the target has aged out.
+  std::string a;
+  for (int k = 0; k < 80 && a != "SearchPile" && per.pile(); ++k) {
+    if (k % 10 == 0) vision(s_.utime);
+    a = run(10);
+  }
+  if (GetParam()) {
+    EXPECT_EQ(a, "SearchPile");  // 1 s of its 5 s look used: it looks on
+    ASSERT_NE(per.pile(), nullptr);
+  } else {
+    EXPECT_EQ(per.pile(), nullptr);  // the 6 s between counted: over at once, not looked at again
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(OnAndOff, JohNetworkSearchTime, ::testing::Bool());
 
 // Once the camera has placed a pile, driving over other litter near it does not end the
 // look for it; driving over the pile does. A place due for a look is the estimate here
