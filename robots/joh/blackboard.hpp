@@ -78,22 +78,22 @@ struct Blackboard {
     for (const auto& p : sonar_points(s.sonar)) echoes.emplace_back(s.t, compose(per.pose(), p));
     while (!echoes.empty() && s.t - echoes.front().first > cfg.echo_memory_s) echoes.pop_front();
   }
-  // Everything steering avoids now: free-space obstacles (if vision is up), the last sonar
-  // scan and, with the memory, every remembered echo. (The last scan's echoes are among the
-  // remembered ones too; dropping its direct copy changes the runs through rounding alone:
-  // team seed 1 removed 0.2875 instead of 0.7375, so the figures measured keep it.)
-  // The remembered echoes (steer.echo_memory_s) in the robot frame now.
+  // The remembered echoes (steer.echo_memory_s; none without the memory) in the robot frame now.
   std::vector<Point> remembered_echoes() const {
     std::vector<Point> o;
     for (const auto& e : echoes) o.push_back(to_local(per.pose(), e.second));
     return o;
   }
+  // Everything steering avoids now: free-space obstacles (if vision is up), the last sonar
+  // scan and, with the memory, every remembered echo. (The last scan's echoes are among the
+  // remembered ones too; dropping its direct copy changes the runs through rounding alone:
+  // team seed 1 removed 0.2875 instead of 0.7375, so the figures measured keep it.)
   std::vector<Point> obstacles() const {
     std::vector<Point> o = per.vision_ok() ? per.obstacles_body() : std::vector<Point>{};
     const auto sp = sonar_points(s.sonar);
     o.insert(o.end(), sp.begin(), sp.end());
-    if (cfg.echo_memory_s > 0)
-      for (const auto& e : echoes) o.push_back(to_local(per.pose(), e.second));
+    const auto mem = remembered_echoes();
+    o.insert(o.end(), mem.begin(), mem.end());
     return o;
   }
 };

@@ -50,7 +50,6 @@ JohConfig JohConfig::load(pal::Params& p) {
   c.pid.out_limit = p.get<double>("vacuum.pid.out_limit", c.pid.out_limit);
   c.vacuum_speed = p.get<double>("vacuum.speed_m_s", c.vacuum_speed);
   c.vacuum_pass_m = p.get<double>("vacuum.pass_m", c.vacuum_pass_m);
-  c.search_own_time = p.get<bool>("pile.search_own_time", c.search_own_time);
   c.vacuum_straight_m = p.get<double>("vacuum.straight_m", c.vacuum_straight_m);
   c.vacuum_straight_lateral_m = p.get<double>("vacuum.straight_lateral_m", c.vacuum_straight_lateral_m);
   c.litter_merge_m = p.get<double>("litter.merge_m", c.litter_merge_m);
@@ -119,6 +118,7 @@ JohConfig JohConfig::load(pal::Params& p) {
   c.look_back_view_m = p.get<double>("pile.look_back.view_m", c.look_back_view_m);
   c.pile_facing_rad = p.get<double>("pile.facing_rad", c.pile_facing_rad);
   c.pile_search_s = p.get<double>("pile.search_s", c.pile_search_s);
+  c.search_own_time = p.get<bool>("pile.search_own_time", c.search_own_time);
   c.pile_expire_s = p.get<double>("pile.expire_s", c.pile_expire_s);
   c.pile_done_m = p.get<double>("pile.done_m", c.pile_done_m);
   c.pile_done_near_m = p.get<double>("pile.done_near_m", c.pile_done_near_m);

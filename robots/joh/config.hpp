@@ -60,7 +60,6 @@ struct JohConfig {
   PidGains pid;
   double vacuum_speed = 0.18;       // m/s approaching litter
   double vacuum_pass_m = 0.12;      // done when the target is this far behind the nozzle
-  bool search_own_time = false;     // SearchPile's wait, sweep and blind pass on its own active time (pile.search_own_time)
   double vacuum_straight_m = 0.0;   // litter (or a blind pass's estimate) this near and nearly ahead is driven
   double vacuum_straight_lateral_m = 0.06;  // straight over (0: off), not steered on: see VacuumCm
   double litter_merge_m = 0.35;     // detections this close are the same pile
@@ -131,6 +130,7 @@ struct JohConfig {
   double look_back_view_m = 1.35;   // a look back is searched from this far: nearer, the pile is cut by the view's edge
   double pile_facing_rad = 0.35;
   double pile_search_s = 10.0;      // at the pile: look, then sweep; then a blind pass
+  bool search_own_time = false;     // ...on SearchPile's own active time, not since it first began
   double pile_expire_s = 180.0;
   double pile_done_m = 0.5;         // a vacuumed target this close to a pile estimate finishes it
   double pile_done_near_m = 0.0;    // ...but one the camera has not placed, from litter farther than this: looked at again (0: off)

@@ -91,12 +91,22 @@ TEST(Steer, StraightWhenClearTurnsAwayFromAWall) {
   EXPECT_NEAR(clearance(pts, 0.0, c.half_width), 0.4 * std::cos(0.17), 1e-9);
 }
 
-TEST(Steer, ATurnWaitsForWhatStandsBesideAndJohMovesStraightAwayFirst) {
+// The turn guard's set-up in the Steer tests: the box's corners and margin, and eight beams
+// round the ring (ahead, then counter-clockwise), all at max range.
+JohConfig guard_config() {
   JohConfig c = config();
   c.turn_corner_m = 0.29, c.turn_margin_m = 0.05, c.turn_away_speed = 0.1;
-  const std::vector<double> a = {0, M_PI / 4, M_PI / 2, 3 * M_PI / 4, M_PI, 5 * M_PI / 4, 3 * M_PI / 2, 7 * M_PI / 4};
+  return c;
+}
+SonarScan clear_ring() {
+  return {true, {0, M_PI / 4, M_PI / 2, 3 * M_PI / 4, M_PI, 5 * M_PI / 4, 3 * M_PI / 2, 7 * M_PI / 4},
+          std::vector<double>(8, 3.0), 3.0, 0.2};
+}
+
+TEST(Steer, ATurnWaitsForWhatStandsBesideAndJohMovesStraightAwayFirst) {
+  JohConfig c = guard_config();
   auto scan = [&](int k, double r) {
-    SonarScan s{true, a, std::vector<double>(8, 3.0), 3.0, 0.2};
+    SonarScan s = clear_ring();
     if (k >= 0) s.range[static_cast<std::size_t>(k)] = r;
     return s;
   };
@@ -168,10 +178,9 @@ TEST(Steer, ATurnWaitsForWhatStandsBesideAndJohMovesStraightAwayFirst) {
 // now (team seed 12, 156-168 s: Joh turning on the spot in GoToPile and Dodge struck the legs
 // of a chair behind it four times, its rear beam reading 0.05 m now and then).
 TEST(Steer, ATurnWaitsForAnEchoRememberedBehindThatTheScanNoLongerHears) {
-  JohConfig c = config();
-  c.turn_corner_m = 0.29, c.turn_margin_m = 0.05, c.turn_away_speed = 0.1, c.turn_exact = true;
-  const std::vector<double> a = {0, M_PI / 4, M_PI / 2, 3 * M_PI / 4, M_PI, 5 * M_PI / 4, 3 * M_PI / 2, 7 * M_PI / 4};
-  const SonarScan clear{true, a, std::vector<double>(8, 3.0), 3.0, 0.2};
+  JohConfig c = guard_config();
+  c.turn_exact = true;
+  const SonarScan clear = clear_ring();
   const std::vector<Point> leg = {{-0.26, 0.08}};  // 0.27 m from the centre, 163 deg
   EXPECT_FALSE(turn_guard(clear, 0.0, 0.8, c).held);  // the scan alone: nothing near
   // Remembered: a left turn swings the rear left corner into it; Joh drives on first.
@@ -190,10 +199,8 @@ TEST(Steer, ATurnWaitsForAnEchoRememberedBehindThatTheScanNoLongerHears) {
 
 // Which way is safe, by the echo's quadrant and by sweeping the box (turn_guard.exact).
 TEST(Steer, OffTheRearEdgeTheSafeTurnIsTheOtherWayThanBesideTheBox) {
-  JohConfig c = config();
-  c.turn_corner_m = 0.29, c.turn_margin_m = 0.05, c.turn_away_speed = 0.1;
-  const std::vector<double> a = {0, M_PI / 4, M_PI / 2, 3 * M_PI / 4, M_PI, 5 * M_PI / 4, 3 * M_PI / 2, 7 * M_PI / 4};
-  const SonarScan clear{true, a, std::vector<double>(8, 3.0), 3.0, 0.2};
+  JohConfig c = guard_config();
+  const SonarScan clear = clear_ring();
   const std::vector<Point> behind_edge = {{-0.26, 0.08}}, beside = {{-0.12, 0.24}};  // 163 and 117 deg
   // The box turned left meets the one behind its rear edge within a few degrees, right not for 30.
   EXPECT_LT(sweep_contact_deg(behind_edge[0], 1.0, c), 20.0);
