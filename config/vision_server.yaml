@@ -5,16 +5,24 @@ max_templates: 20000            # over all clients
 
 free_space:
   calibration: vision/free_space_joh.yaml   # written by scripts/calibrate-vision
-  min_texture: 3.0              # grey levels: flatter cells are not carpet (bare carpet: >= 3.5)
+  min_texture: 3.0              # grey levels: flatter cells are not carpet (bare carpet: >= 3.5), at the calibration's light
+  noise_texture: 2.4            # grey levels at any light: the camera's noise alone gives a flat wall 1.6-2.1; with the
+                                # lights at 0.6, min_texture fell to 1.8 and the walls counted as textured (bare carpet
+                                # then: >= 2.1, 1% below 2.7)
   # threshold: 1.3              # overrides the calibration's
 
 litter:                         # the interest operator over the normalised grid
   sigma_cells: 1.0
   min_strength: 0.25
   max_radius_cells: 3
-  min_intensity: 95             # mean grey around a candidate, at the calibration's light: litter is pale, so
-                                # a pile leaves it at or above the carpet's (~100); dark objects (a book) fall below
-  max_intensity: 255
+  crossing_fraction: 0.1        # the crossing is where the response falls to this fraction of the peak's
+  min_carpet_around: 0.6        # cells two and three away from a pile: at least this fraction free floor (not Flo's top)
+  pale_ratio: 2.0               # the colour test: litter's pixels are this much brighter than the floor ahead (0: the
+                                # mean grey around a candidate in min_intensity..max_intensity instead, which passed
+                                # pale walls' bases and missed small piles, the circle being mostly carpet)
+  min_pale_pixels: 4            # ...and an object has at least this many of them within its crossing radius
+  dark_ratio: 0.35              # ...and no more than max_dark_pixels darker than this times the floor: Flo's marker
+  max_dark_pixels: 4            # (pale in a black border) was taken for litter 2 m off; carpet's darkest ~0.55
   max_range_m: 4.0
   max_candidates: 10
   flat_neutral: true            # flat cells (walls, furniture faces) count as carpet for the operator: their low values

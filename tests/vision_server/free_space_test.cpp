@@ -104,6 +104,42 @@ TEST(FreeSpace, BrightnessIsNormalised) {
   }
 }
 
+// The light is measured on the floor ahead (floor_brightness), not over the frame: a pale
+// flat wall over the top half, under lights dimmed to 0.6, raised the frame's mean to a gain
+// of about 0.8; the templates were then too bright for the carpet, which read 2-3 (occupied).
+TEST(FreeSpace, GainFollowsTheFloorNotAPaleWallInView) {
+  FreeSpaceDetector d = calibrated(4);
+  for (double light : {0.6, 1.0}) {
+    synth::Shot s;
+    s.seed = 500;
+    s.gain = light;
+    cv::Mat1f img = scene().renderer.floor(scene().carpet, {0.7, 0.3});
+    img(cv::Rect(0, 0, 320, 100)).setTo(230.0f);  // the wall: flat, paler than the carpet
+    const cv::Mat1b f = scene().renderer.finish(img, s);
+    const double frame_gain = cv::mean(f)[0] / d.calibration().frame_brightness;
+    const FreeSpaceResult r = d.detect(GrayView::of(f));
+    const cv::Rect floor_rows(0, 7, 16, 5);  // rows 7-11: carpet only
+    const double m = cv::mean(r.value(floor_rows))[0], free = cv::mean(r.free(floor_rows))[0];
+    std::printf("light %.1f, pale wall in view: gain %.3f (frame mean / reference %.3f), carpet rows' value %.3f, free %.3f\n",
+                light, r.gain, frame_gain, m, free);
+    EXPECT_NEAR(r.gain, light, 0.05 * light);
+    EXPECT_GT(frame_gain, light * 1.1) << "the wall no longer raises the frame's mean: this test shows nothing";
+    EXPECT_NEAR(m, 1.0, 0.15);
+    EXPECT_GT(free, 0.95);
+  }
+}
+
+TEST(FreeSpace, FloorBrightnessIsTheMedianOfTheLowerMiddle) {
+  cv::Mat1b f(240, 320, std::uint8_t{200});  // the top two thirds and the sides: not the floor
+  f(cv::Rect(80, 160, 160, 80)).setTo(90);
+  f(cv::Rect(80, 160, 40, 80)).setTo(250);  // a quarter of the region pale (a pile): the median stays
+  EXPECT_NEAR(floor_brightness(GrayView::of(f)), 90.0, 0.6);
+  f(cv::Rect(80, 160, 160, 40)).setTo(60);  // the upper half darker: the median lies between
+  const double b = floor_brightness(GrayView::of(f));
+  EXPECT_GT(b, 59.0);
+  EXPECT_LT(b, 91.0);
+}
+
 TEST(FreeSpace, ObstaclesAreOccupied) {
   FreeSpaceDetector d = calibrated(4);
   cv::Mat1b f = scene().bare(0.8, -0.3, 400);

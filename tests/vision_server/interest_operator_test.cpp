@@ -13,23 +13,36 @@
 namespace cleaning::vision {
 namespace {
 
-TEST(InterestOperator, FindsIsolatedPilesAtTheirImageAndFloorPositions) {
-  const CameraModel cam = synth::joh_camera();
-  synth::Renderer renderer(cam);
-  synth::Floor carpet = synth::make_carpet(12.0, 0.004, 7);
-  // A fine grid of 8x8 carpet templates (40 x 30 cells of 8 px), calibrated on bare carpet.
+// A fine grid of 8x8 carpet templates (40 x 30 cells of 8 px), calibrated on bare carpet.
+FreeSpaceDetector fine_grid_detector(const synth::Renderer& renderer, const synth::Floor& carpet, unsigned seed) {
   CarpetGridConfig grid;
   grid.cols = 40;
   grid.rows = 30;
   grid.template_size = 8;
-  FreeSpaceDetector fs(grid, cam.width, cam.height);
+  FreeSpaceDetector fs(grid, renderer.camera().width, renderer.camera().height);
   synth::Shot shot;
   fs.begin_calibration(GrayView::of(renderer.finish(renderer.floor(carpet, {0, 0}), shot)));
   for (int i = 1; i <= 5; ++i) {
-    shot.seed = 10 + static_cast<unsigned>(i);
+    shot.seed = seed + static_cast<unsigned>(i);
     fs.add_calibration_frame(GrayView::of(renderer.finish(renderer.floor(carpet, {0.3 * i, -0.25 * i}), shot)));
   }
   fs.finish_calibration();
+  return fs;
+}
+
+// Whether any of `found` lies on the floor within 0.1 m of `at`.
+bool found_near(const std::vector<InterestPoint>& found, const Eigen::Vector2d& at) {
+  for (const auto& p : found)
+    if (p.floor && (*p.floor - at).norm() < 0.1) return true;
+  return false;
+}
+
+TEST(InterestOperator, FindsIsolatedPilesAtTheirImageAndFloorPositions) {
+  const CameraModel cam = synth::joh_camera();
+  synth::Renderer renderer(cam);
+  synth::Floor carpet = synth::make_carpet(12.0, 0.004, 7);
+  FreeSpaceDetector fs = fine_grid_detector(renderer, carpet, 10);
+  synth::Shot shot;
 
   // The scene, somewhere else on the carpet: three bright piles, one dark object of the
   // same size, and a large white box.
@@ -46,6 +59,10 @@ TEST(InterestOperator, FindsIsolatedPilesAtTheirImageAndFloorPositions) {
   InterestConfig ic;
   ic.min_intensity = 140;  // litter here is paper: bright
   ic.min_strength = 0.15;
+  // Bare carpet's response wanders a few hundredths either side of zero: the far pile's ring
+  // stayed at +0.01 for three cells to its right (not isolated) until the crossing was taken
+  // at a tenth of its peak (the vision server's litter.crossing_fraction).
+  ic.crossing_fraction = 0.1;
   InterestOperator op(ic);
   const auto found = op.find(values.value, fs.grid().geometry(), GrayView::of(frame), &cam);
   int matched = 0;
@@ -81,6 +98,67 @@ TEST(InterestOperator, FindsIsolatedPilesAtTheirImageAndFloorPositions) {
   for (const auto& p : any) dark_found |= (p.pixel - dark_px).norm() < 5 && p.mean_intensity < 100;
   EXPECT_TRUE(dark_found);
   for (const auto& p : any) EXPECT_FALSE(p.pixel.x() > 225 && p.pixel.y() < 60) << "the box is not isolated";
+}
+
+// The colour test the vision server uses: litter is paler than anything else on the floor, so
+// an object needs a few pixels brighter than twice the carpet. A pile passes; a patch of a
+// wall's grey (1.6 times the carpet), as much a blob in the values, does not.
+TEST(InterestOperator, PalePixelsTellLitterFromAWallColouredPatch) {
+  const CameraModel cam = synth::joh_camera();
+  synth::Renderer renderer(cam);
+  synth::Floor carpet = synth::make_carpet(12.0, 0.004, 11, 95, 25);  // the sim's carpet: litter 225 is 2.4 times it
+  FreeSpaceDetector fs = fine_grid_detector(renderer, carpet, 20);
+  synth::Shot shot;
+  const Eigen::Vector2d offset(-1.2, 0.6), pile(0.95, 0.25), patch(0.95, -0.25);
+  synth::draw_pile(carpet, pile + offset, 0.045, 225, 70);
+  synth::draw_pile(carpet, patch + offset, 0.045, 150, 71);
+  shot.seed = 98;
+  const cv::Mat1b frame = renderer.finish(renderer.floor(carpet, offset), shot);
+  const FreeSpaceResult values = fs.detect(GrayView::of(frame));
+  const double floor = floor_brightness(GrayView::of(frame));
+  InterestConfig no_test;  // no colour test: both objects are isolated blobs
+  no_test.min_strength = 0.15;
+  const auto by_mean = InterestOperator(no_test).find(values.value, fs.grid().geometry(), GrayView::of(frame), &cam);
+  for (const auto& p : by_mean) std::printf("no colour test: found at floor (%.2f, %.2f), strength %.2f\n", p.floor->x(), p.floor->y(), p.strength);
+  InterestConfig pale_test = no_test;
+  pale_test.pale_level = 2.0 * floor;
+  const auto by_pale = InterestOperator(pale_test).find(values.value, fs.grid().geometry(), GrayView::of(frame), &cam);
+  for (const auto& p : by_pale) std::printf("pale test: found at floor (%.2f, %.2f), %d pale pixels\n", p.floor->x(), p.floor->y(), p.pale_pixels);
+  EXPECT_TRUE(found_near(by_mean, pile));
+  EXPECT_TRUE(found_near(by_mean, patch)) << "the patch is no blob: this test shows nothing";
+  EXPECT_TRUE(found_near(by_pale, pile));
+  EXPECT_FALSE(found_near(by_pale, patch));
+  for (const auto& p : by_pale) EXPECT_GE(p.pale_pixels, pale_test.min_pale_pixels);
+}
+
+// Flo's marker: a pale pattern in a black border. The pale test passes it; the limit on dark
+// pixels (none on carpet is darker than about half its grey) does not, and keeps the pile.
+TEST(InterestOperator, ADarkBorderIsNoLitter) {
+  const CameraModel cam = synth::joh_camera();
+  synth::Renderer renderer(cam);
+  synth::Floor carpet = synth::make_carpet(12.0, 0.004, 13, 95, 25);
+  FreeSpaceDetector fs = fine_grid_detector(renderer, carpet, 30);
+  synth::Shot shot;
+  const Eigen::Vector2d offset(-0.8, 1.1), pile(0.95, 0.25), marker(0.95, -0.25);
+  synth::draw_pile(carpet, pile + offset, 0.045, 225, 80);
+  synth::draw_pile(carpet, marker + offset, 0.07, 20, 81);  // the border...
+  synth::draw_pile(carpet, marker + offset, 0.045, 225, 82);  // ...round the pale pattern
+  shot.seed = 97;
+  const cv::Mat1b frame = renderer.finish(renderer.floor(carpet, offset), shot);
+  const FreeSpaceResult values = fs.detect(GrayView::of(frame));
+  const double floor = floor_brightness(GrayView::of(frame));
+  InterestConfig pale;
+  pale.min_strength = 0.15;
+  pale.pale_level = 2.0 * floor;
+  const auto without = InterestOperator(pale).find(values.value, fs.grid().geometry(), GrayView::of(frame), &cam);
+  InterestConfig dark = pale;
+  dark.dark_level = 0.35 * floor;
+  dark.max_dark_pixels = 4;
+  const auto with = InterestOperator(dark).find(values.value, fs.grid().geometry(), GrayView::of(frame), &cam);
+  EXPECT_TRUE(found_near(without, marker)) << "the marker is not found even without the limit: this test shows nothing";
+  EXPECT_TRUE(found_near(without, pile));
+  EXPECT_FALSE(found_near(with, marker));
+  EXPECT_TRUE(found_near(with, pile));
 }
 
 TEST(InterestOperator, RejectsBadConfigAndMismatchedGrids) {

@@ -1,6 +1,7 @@
 #include "vision_server/sensing/carpet_grid.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "pal/core/error.hpp"
@@ -10,6 +11,24 @@ namespace cleaning::vision {
 double mean_brightness(const GrayView& f) {
   const cv::Mat m(f.height, f.width, CV_8UC1, const_cast<std::uint8_t*>(f.data), static_cast<std::size_t>(f.stride));
   return cv::mean(m)[0];
+}
+
+double floor_brightness(const GrayView& f) {
+  std::array<int, 256> hist{};
+  const int y0 = (2 * f.height) / 3, x0 = f.width / 4, x1 = (3 * f.width) / 4;
+  for (int y = y0; y < f.height; ++y) {
+    const std::uint8_t* row = f.row(y);
+    for (int x = x0; x < x1; ++x) ++hist[row[x]];
+  }
+  const int n = (f.height - y0) * (x1 - x0);
+  // Interpolated within the median's bin: whole grey levels would step the gain by 1%.
+  int seen = 0;
+  for (int g = 0; g < 256; ++g) {
+    const int h = hist[static_cast<std::size_t>(g)];
+    if ((seen + h) * 2 >= n) return g - 0.5 + (n / 2.0 - seen) / std::max(h, 1);
+    seen += h;
+  }
+  return 255;
 }
 
 CarpetGrid::CarpetGrid(const CarpetGridConfig& c, int image_width, int image_height, Isa isa)
@@ -45,7 +64,7 @@ void CarpetGrid::learn_carpet(const GrayView& bare) {
     const int y = std::clamp(static_cast<int>(std::lround(0.75 * h_ - span / 2.0)), 0, h_ - span);
     t.push_back(Template::capture(bare, x, y, s, m, m));
   }
-  set_carpet(t, mean_brightness(bare));
+  set_carpet(t, floor_brightness(bare));
 }
 
 void CarpetGrid::set_carpet(const std::vector<Template>& templates, double reference_brightness) {
@@ -88,8 +107,10 @@ cv::Mat1f CarpetGrid::values(const GrayView& frame) {
   if (frame.width != w_ || frame.height != h_)
     throw pal::Error("carpet grid: frame is {}x{}, expected {}x{}", frame.width, frame.height, w_, h_);
   if (carpet_.empty()) throw pal::Error("carpet grid: no carpet learnt (learn_carpet or set_carpet first)");
-  const double gain = std::max(mean_brightness(frame), 1.0) / reference_brightness_;
-  if (std::abs(gain / gain_ - 1.0) > 0.01) load_templates(gain);  // requantise only on a real change
+  // The gain in steps of 1% (requantising the templates costs): a function of this frame
+  // alone, so the values do not depend on the frames before it.
+  const double gain = std::pow(1.01, std::round(std::log(std::max(floor_brightness(frame), 1.0) / reference_brightness_) / std::log(1.01)));
+  if (gain != gain_) load_templates(gain);
   matcher_.match(frame);
   const std::size_t k = carpet_.size();
   const double per_pixel = 1.0 / (config_.template_size * config_.template_size);

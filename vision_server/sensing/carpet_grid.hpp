@@ -1,10 +1,10 @@
 #pragma once
 // A grid of carpet templates over the image (Figure 4a): every cell matches each stored
 // carpet template in a small window around the cell's centre and keeps the best SAD.
-// Values are mean absolute differences per template pixel, normalised for the image's
-// mean brightness: the templates are scaled by the gain (frame mean / mean when the
-// carpet was learnt) and the SAD divided by it, so a global change of lighting leaves
-// the values of bare carpet where they were.
+// Values are mean absolute differences per template pixel, normalised for the light: the
+// templates are scaled by the gain (the floor's brightness now / when the carpet was
+// learnt, floor_brightness) and the SAD divided by it, so a global change of lighting
+// leaves the values of bare carpet where they were.
 #include <vector>
 
 #include <opencv2/core.hpp>
@@ -65,5 +65,11 @@ class CarpetGrid {
 };
 
 double mean_brightness(const GrayView& frame);
+// The light on the floor just ahead: the median grey of the image's lower middle (from 2/3
+// of its height down, from 1/4 to 3/4 of its width), where the carpet templates are cut.
+// The frame's mean followed what was in view: with a pale wall filling the top half under
+// lights dimmed to 0.6 it gave a gain of 0.79, the templates were too bright for the carpet,
+// and bare carpet near the robot read 2-3 (occupied) and hid a pile in plain view.
+double floor_brightness(const GrayView& frame);
 
 }  // namespace cleaning::vision

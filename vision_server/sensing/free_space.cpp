@@ -31,14 +31,15 @@ FreeSpaceDetector::FreeSpaceDetector(const CarpetGridConfig& config, int w, int 
 
 FreeSpaceDetector::FreeSpaceDetector(const FreeSpaceCalibration& cal, Isa isa)
     : grid_(cal.grid, cal.image_width, cal.image_height, isa), cal_(cal), calibrated_(true) {
-  grid_.set_carpet(cal.carpet, cal.reference_brightness);
+  grid_.set_carpet(cal.carpet, cal.floor_brightness);
 }
 
 void FreeSpaceDetector::begin_calibration(const GrayView& bare) {
   // Not a calibration sample itself: the cells where the templates were cut would match perfectly.
   grid_.learn_carpet(bare);
   cal_.carpet = grid_.carpet();
-  cal_.reference_brightness = grid_.reference_brightness();
+  cal_.floor_brightness = grid_.reference_brightness();
+  cal_.frame_brightness = mean_brightness(bare);
   samples_.clear();
   calibrated_ = false;
 }
@@ -118,7 +119,8 @@ std::string FreeSpaceCalibration::to_yaml() const {
   e << YAML::Key << "template_size" << YAML::Value << grid.template_size;
   e << YAML::Key << "magnification" << YAML::Value << grid.magnification;
   e << YAML::Key << "search_radius" << YAML::Value << grid.search_radius;
-  e << YAML::Key << "reference_brightness" << YAML::Value << YAML::Precision(17) << reference_brightness;
+  e << YAML::Key << "floor_brightness" << YAML::Value << YAML::Precision(17) << floor_brightness;
+  e << YAML::Key << "frame_brightness" << YAML::Value << YAML::Precision(17) << frame_brightness;
   e << YAML::Key << "threshold" << YAML::Value << threshold;
   e << YAML::Key << "spread_raw" << YAML::Value << spread_raw;
   e << YAML::Key << "spread_normalised" << YAML::Value << spread_normalised;
@@ -160,7 +162,11 @@ FreeSpaceCalibration FreeSpaceCalibration::parse(const std::string& yaml, const 
   c.grid.template_size = p.require<int>("free_space.template_size");
   c.grid.magnification = p.require<int>("free_space.magnification");
   c.grid.search_radius = p.require<int>("free_space.search_radius");
-  c.reference_brightness = p.require<double>("free_space.reference_brightness");
+  // (Files from before the floor's brightness was the grid's light have reference_brightness instead: calibrate again.)
+  c.floor_brightness = p.require<double>("free_space.floor_brightness");
+  c.frame_brightness = p.require<double>("free_space.frame_brightness");
+  if (!(c.frame_brightness > 0))
+    throw pal::Error("{}: key 'free_space.frame_brightness': must be > 0, got {}", p.where("free_space.frame_brightness"), c.frame_brightness);
   c.threshold = p.require<double>("free_space.threshold");
   c.spread_raw = p.get<double>("free_space.spread_raw", 0.0);
   c.spread_normalised = p.get<double>("free_space.spread_normalised", 0.0);

@@ -18,7 +18,8 @@ struct FreeSpaceCalibration {
   CarpetGridConfig grid;
   int image_width = 0, image_height = 0;
   std::vector<Template> carpet;
-  double reference_brightness = 0;
+  double floor_brightness = 0;  // of the floor ahead when the carpet was learnt (carpet_grid.hpp): the grid's light
+  double frame_brightness = 0;  // the learning frame's mean: the light for Flo's marker (pipeline.cpp)
   Polynomial2D lens;       // expected raw value of bare carpet at an image position
   double threshold = 1.5;  // on the normalised value
   // Spread (standard deviation / mean) of the bare-carpet values seen in calibration,

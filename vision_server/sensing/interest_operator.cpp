@@ -52,6 +52,7 @@ std::vector<InterestPoint> InterestOperator::find(const cv::Mat1f& values, const
       static constexpr int kDir[8][2] = {{1, 0}, {1, 1}, {0, 1}, {-1, 1}, {-1, 0}, {-1, -1}, {0, -1}, {1, -1}};
       bool isolated = true;
       double radius = 0;
+      const float floor_level = static_cast<float>(config_.crossing_fraction) * v;
       for (const auto& d : kDir) {
         int k = 1;
         for (; k <= R; ++k) {
@@ -60,14 +61,15 @@ std::vector<InterestPoint> InterestOperator::find(const cv::Mat1f& values, const
             k = R + 1;
             break;
           }
-          if (response_(rr, cc) <= 0) break;
+          if (response_(rr, cc) <= floor_level) break;
         }
         if (k > R) {
           isolated = false;
           break;
         }
         // Linear interpolation of the crossing between steps k-1 and k.
-        const float a = response_(r + (k - 1) * d[1], c + (k - 1) * d[0]), b = response_(r + k * d[1], c + k * d[0]);
+        const float a = response_(r + (k - 1) * d[1], c + (k - 1) * d[0]) - floor_level,
+                    b = response_(r + k * d[1], c + k * d[0]) - floor_level;
         const double frac = a / std::max(1e-9f, a - b);
         radius += (k - 1 + frac) * std::hypot(d[0] * g.dx, d[1] * g.dy);
       }
@@ -89,12 +91,27 @@ std::vector<InterestPoint> InterestOperator::find(const cv::Mat1f& values, const
       cv::circle(mask, cv::Point(static_cast<int>(std::lround(centre.x)), static_cast<int>(std::lround(centre.y))),
                  std::max(1, static_cast<int>(std::lround(radius / 2))), cv::Scalar(255), cv::FILLED);
       const double intensity = cv::mean(fm, mask)[0];
-      if (intensity < config_.min_intensity || intensity > config_.max_intensity) continue;
+      int pale = 0, dark = 0;
+      if (config_.pale_level > 0) {
+        // The pale pixels within the crossing radius (the object and the carpet round it).
+        const int y0 = std::max(0, static_cast<int>(centre.y - radius)), y1 = std::min(frame.height - 1, static_cast<int>(centre.y + radius));
+        const int x0 = std::max(0, static_cast<int>(centre.x - radius)), x1 = std::min(frame.width - 1, static_cast<int>(centre.x + radius));
+        for (int y = y0; y <= y1; ++y)
+          for (int x = x0; x <= x1; ++x)
+            if (std::hypot(x - centre.x, y - centre.y) <= radius) {
+              pale += frame.at(x, y) > config_.pale_level;
+              dark += frame.at(x, y) < config_.dark_level;
+            }
+        if (pale < config_.min_pale_pixels || (config_.dark_level > 0 && dark > config_.max_dark_pixels)) continue;
+      } else if (intensity < config_.min_intensity || intensity > config_.max_intensity) {
+        continue;
+      }
       InterestPoint p;
       p.pixel = {centre.x, centre.y};
       p.strength = v;
       p.radius_px = radius;
       p.mean_intensity = intensity;
+      p.pale_pixels = pale;
       if (camera) p.floor = camera->image_to_floor(p.pixel);
       out.push_back(p);
     }

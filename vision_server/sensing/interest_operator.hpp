@@ -22,8 +22,22 @@ struct InterestConfig {
   double sigma_cells = 1.0;     // of the Gaussian
   double min_strength = 0.25;   // least response of a peak (units of the values)
   int max_radius_cells = 3;     // the zero crossing must close within this
+  // The crossing is where the response falls to this fraction of the peak's (0: to zero). On
+  // bare carpet the response wanders a few hundredths either side of zero, and a pile whose
+  // ring stayed at +0.01 for three cells in one direction was taken for part of something large.
+  double crossing_fraction = 0;
   double min_intensity = 0;     // mean grey level of the object's pixels must lie in this range
   double max_intensity = 255;
+  // Litter is paler than anything else on the floor (sim: 225 against carpet ~95, walls ~155,
+  // cabinets 175): with pale_level > 0 an object needs min_pale_pixels pixels brighter than
+  // pale_level within its crossing radius, instead of the mean grey test above (whose circle
+  // is mostly carpet for a small pile, and passed a pale wall's base).
+  double pale_level = 0;
+  int min_pale_pixels = 4;
+  // ...and no more than max_dark_pixels darker than dark_level (0: no limit) there: the pale
+  // pattern of Flo's marker sits in a black border, litter on carpet in nothing so dark.
+  double dark_level = 0;
+  int max_dark_pixels = 0;
 };
 
 struct InterestPoint {
@@ -32,6 +46,7 @@ struct InterestPoint {
   double strength = 0;                  // peak response
   double radius_px = 0;                 // mean distance to the zero crossing
   double mean_intensity = 0;            // of the object's pixels
+  int pale_pixels = 0;                  // brighter than pale_level within the radius (when tested)
 };
 
 class InterestOperator {

@@ -46,6 +46,9 @@ PipelineConfig PipelineConfig::from_params(pal::Params& p) {
   if (p.has("free_space.threshold")) c.threshold = p.get<double>("free_space.threshold", 0.0);
   c.min_texture = p.get<double>("free_space.min_texture", c.min_texture);
   if (c.min_texture < 0) throw pal::Error("{}: key 'free_space.min_texture': must be >= 0, got {}", p.where("free_space.min_texture"), c.min_texture);
+  c.noise_texture = p.get<double>("free_space.noise_texture", c.noise_texture);
+  if (c.noise_texture < 0)
+    throw pal::Error("{}: key 'free_space.noise_texture': must be >= 0, got {}", p.where("free_space.noise_texture"), c.noise_texture);
   const int max_t = p.get<int>("max_templates", 20000);
   if (max_t < 1) throw pal::Error("{}: key 'max_templates': must be >= 1, got {}", p.where("max_templates"), max_t);
   c.max_templates = static_cast<std::size_t>(max_t);
@@ -62,6 +65,26 @@ PipelineConfig PipelineConfig::from_params(pal::Params& p) {
   in.max_radius_cells = p.get<int>("litter.max_radius_cells", in.max_radius_cells);
   in.min_intensity = p.get<double>("litter.min_intensity", in.min_intensity);
   in.max_intensity = p.get<double>("litter.max_intensity", in.max_intensity);
+  c.litter.pale_ratio = p.get<double>("litter.pale_ratio", c.litter.pale_ratio);
+  in.crossing_fraction = p.get<double>("litter.crossing_fraction", in.crossing_fraction);
+  c.litter.min_carpet_around = p.get<double>("litter.min_carpet_around", c.litter.min_carpet_around);
+  if (c.litter.min_carpet_around < 0 || c.litter.min_carpet_around > 1)
+    throw pal::Error("{}: key 'litter.min_carpet_around': must be in [0, 1], got {}", p.where("litter.min_carpet_around"),
+                     c.litter.min_carpet_around);
+  if (in.crossing_fraction < 0 || in.crossing_fraction >= 1)
+    throw pal::Error("{}: key 'litter.crossing_fraction': must be in [0, 1), got {}", p.where("litter.crossing_fraction"),
+                     in.crossing_fraction);
+  in.min_pale_pixels = p.get<int>("litter.min_pale_pixels", in.min_pale_pixels);
+  c.litter.dark_ratio = p.get<double>("litter.dark_ratio", c.litter.dark_ratio);
+  in.max_dark_pixels = p.get<int>("litter.max_dark_pixels", in.max_dark_pixels);
+  if (c.litter.dark_ratio < 0 || c.litter.dark_ratio >= 1)
+    throw pal::Error("{}: key 'litter.dark_ratio': must be in [0, 1), got {}", p.where("litter.dark_ratio"), c.litter.dark_ratio);
+  if (in.max_dark_pixels < 0)
+    throw pal::Error("{}: key 'litter.max_dark_pixels': must be >= 0, got {}", p.where("litter.max_dark_pixels"), in.max_dark_pixels);
+  if (c.litter.pale_ratio < 0)
+    throw pal::Error("{}: key 'litter.pale_ratio': must be >= 0, got {}", p.where("litter.pale_ratio"), c.litter.pale_ratio);
+  if (in.min_pale_pixels < 1)
+    throw pal::Error("{}: key 'litter.min_pale_pixels': must be >= 1, got {}", p.where("litter.min_pale_pixels"), in.min_pale_pixels);
   c.litter.max_range_m = p.get<double>("litter.max_range_m", c.litter.max_range_m);
   c.litter.max_candidates = p.get<int>("litter.max_candidates", c.litter.max_candidates);
   c.litter.flat_neutral = p.get<bool>("litter.flat_neutral", c.litter.flat_neutral);
@@ -161,8 +184,10 @@ FrameOutput Pipeline::on_frame(const image_t& img) {
   times_[static_cast<std::size_t>(Stage::kTemplates)].add(now_ms() - t);
 
   stage_free_space_and_litter(current_, img, out);
+  // The marker's light from the whole frame, not the floor ahead: when Flo is near, its body
+  // fills the floor band (at 0.75 m that gain lost Flo in three frames of four).
   const double gain =
-      free_space_ ? std::max(mean_brightness(current_), 1.0) / free_space_->calibration().reference_brightness : 1.0;
+      free_space_ ? std::max(mean_brightness(current_), 1.0) / free_space_->calibration().frame_brightness : 1.0;
   stage_flo(current_, img, gain, out);
   times_[static_cast<std::size_t>(Stage::kTotal)].add(now_ms() - t0);
   return out;
@@ -173,7 +198,10 @@ FrameOutput Pipeline::on_frame(const image_t& img) {
 // interest operator's response positive over the rows below them, so that a pile within a
 // few cells of the horizon or of furniture never closed its zero crossing (no pile seen
 // beyond 2.2 m, nor a pile by a wall from further off). For the interest operator they
-// take the median value of the textured cells, as if carpet.
+// take the median value of the textured cells, as if carpet; so does the cell under each
+// (a wall's base, half wall and half carpet: its high values, a row across the image, kept
+// a pile 0.62 m from the wall from being isolated; facing it at 1.5-2 m, 6 of 36 views found
+// it, 26 with the base neutral).
 namespace {
 cv::Mat1f neutral_flat_cells(const cv::Mat1f& values, const cv::Mat1b& flat) {
   std::vector<float> textured;
@@ -186,8 +214,28 @@ cv::Mat1f neutral_flat_cells(const cv::Mat1f& values, const cv::Mat1b& flat) {
   cv::Mat1f out = values.clone();
   for (int r = 0; r < values.rows; ++r)
     for (int c = 0; c < values.cols; ++c)
-      if (flat(r, c)) out(r, c) = median;
+      if (flat(r, c) || (r > 0 && flat(r - 1, c))) out(r, c) = median;
   return out;
+}
+}  // namespace
+
+namespace {
+// Litter lies on the carpet: of the cells two and three cells away from an object in the
+// eight directions (inside the grid), the fraction that is free floor. Flo's marker, pale on
+// top of its body, was taken for a pile 2 m off: its flat sides count as carpet for the
+// interest operator (flat_neutral), but they are no free floor.
+double carpet_around(const cv::Mat1b& free, const GridGeometry& g, const Eigen::Vector2d& px) {
+  const int c0 = static_cast<int>(std::lround((px.x() - g.x0) / g.dx)), r0 = static_cast<int>(std::lround((px.y() - g.y0) / g.dy));
+  static constexpr int kDir[8][2] = {{1, 0}, {1, 1}, {0, 1}, {-1, 1}, {-1, 0}, {-1, -1}, {0, -1}, {1, -1}};
+  int cells = 0, carpet = 0;
+  for (const auto& d : kDir)
+    for (int k = 2; k <= 3; ++k) {
+      const int r = r0 + k * d[1], c = c0 + k * d[0];
+      if (r < 0 || r >= free.rows || c < 0 || c >= free.cols) continue;
+      ++cells;
+      carpet += free(r, c) != 0;
+    }
+  return cells ? static_cast<double>(carpet) / cells : 0.0;
 }
 }  // namespace
 
@@ -203,10 +251,12 @@ void Pipeline::stage_free_space_and_litter(const GrayView& g, const image_t& img
   FreeSpaceResult fs = free_space_->detect(g);
   cv::Mat1b flat = cv::Mat1b::zeros(fs.value.rows, fs.value.cols);
   if (config_.min_texture > 0) {
+    // The carpet's texture follows the light, the camera's noise on a flat face does not.
+    const double least = std::max(config_.min_texture * fs.gain, config_.noise_texture);
     const cv::Mat1f tex = cell_texture(g, free_space_->grid().geometry(), cal.grid.template_size);
     for (int r = 0; r < tex.rows; ++r)
       for (int c = 0; c < tex.cols; ++c)
-        if (tex(r, c) < config_.min_texture * fs.gain) fs.free(r, c) = 0, flat(r, c) = 1;
+        if (tex(r, c) < least) fs.free(r, c) = 0, flat(r, c) = 1;
   }
   free_space_t m;
   m.utime = img.utime;
@@ -228,6 +278,9 @@ void Pipeline::stage_free_space_and_litter(const GrayView& g, const image_t& img
   InterestConfig ic = config_.litter.interest;
   ic.min_intensity *= fs.gain;
   ic.max_intensity = std::min(255.0, ic.max_intensity * fs.gain);
+  const double floor = floor_brightness(g);  // litter's colours against this frame's carpet
+  ic.pale_level = config_.litter.pale_ratio * floor;
+  ic.dark_level = config_.litter.dark_ratio * floor;
   InterestOperator op(ic);
   const auto points = op.find(config_.litter.flat_neutral ? neutral_flat_cells(fs.value, flat) : fs.value,
                               free_space_->grid().geometry(), g, camera_ ? &*camera_ : nullptr);
@@ -235,8 +288,10 @@ void Pipeline::stage_free_space_and_litter(const GrayView& g, const image_t& img
   l.utime = img.utime;
   l.frame = img.frame;
   l.n = 0;
+  const GridGeometry& geo = free_space_->grid().geometry();
   for (const InterestPoint& p : points) {
     if (l.n >= config_.litter.max_candidates) break;
+    if (carpet_around(fs.free, geo, p.pixel) < config_.litter.min_carpet_around) continue;
     if (camera_ && (!p.floor || p.floor->norm() > config_.litter.max_range_m)) continue;
     l.u.push_back(static_cast<float>(p.pixel.x()));
     l.v.push_back(static_cast<float>(p.pixel.y()));

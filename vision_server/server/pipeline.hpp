@@ -28,16 +28,21 @@ class Params;
 namespace cleaning::vision {
 
 struct LitterConfig {
-  InterestConfig interest{1.0, 0.25, 3, 95, 255};  // min_intensity is at the calibration's brightness
+  InterestConfig interest{.sigma_cells = 1.0, .min_strength = 0.25, .max_radius_cells = 3, .min_intensity = 95, .max_intensity = 255};  // min_intensity is at the calibration's brightness
   double max_range_m = 4.0;   // candidates farther than this (or above the horizon) are dropped
   int max_candidates = 10;
   bool flat_neutral = true;   // flat cells count as carpet for the interest operator (pipeline.cpp)
+  double min_carpet_around = 0;  // of the cells round an object, at least this fraction free floor (pipeline.cpp)
+  double pale_ratio = 0;      // > 0: litter's pixels are this much brighter than the floor ahead
+                              // (floor_brightness), the operator's colour test (interest_operator.hpp)
+  double dark_ratio = 0;      // > 0: ...with no more than max_dark_pixels darker than this times the floor
 };
 
 struct PipelineConfig {
   std::string calibration;    // free-space calibration YAML; empty: none (no free space, no litter)
   std::optional<double> threshold;  // overrides the calibration's
   double min_texture = 0;     // grey levels at the calibration's brightness (texture.hpp); 0: off
+  double noise_texture = 0;   // grey levels at any light: a flat face's texture from the camera's noise
   std::size_t max_templates = 20000;
   Isa isa = best_isa();
   LitterConfig litter;

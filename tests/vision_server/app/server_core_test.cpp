@@ -8,6 +8,8 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "pal/core/error.hpp"
+#include "pal/core/params.hpp"
 #include "vision_server/server/calibrator.hpp"
 #include "vision_server/server/pipeline.hpp"
 #include "vision_server/server/texture.hpp"
@@ -221,6 +223,51 @@ TEST(Pipeline, FreeSpaceAndLitterFromACalibratedGrid) {
   EXPECT_LT(out.litter->floor_y[0], 0);  // right of the image centre: to Joh's right
   EXPECT_GT(p.time(Stage::kFreeSpace).runs, 0);
   EXPECT_GT(p.time(Stage::kTotal).last_ms, 0);
+}
+
+// The texture test under dimmed lights: the carpet's texture falls with the light, the
+// camera's noise on a flat wall does not, so min_texture * gain alone let the wall pass for
+// textured at 0.6; noise_texture is the floor under it.
+TEST(Pipeline, AFlatWallInDimLightIsNotFree) {
+  cv::Mat1f f;
+  noise_image(320, 240, 998).convertTo(f, CV_32F, 0.6);  // the carpet at light 0.6
+  cv::Mat1f noise(40, 320);
+  cv::RNG(5).fill(noise, cv::RNG::NORMAL, 0.6 * 110, 2.4);  // a flat wall of the carpet's grey, and the sensor's noise
+  noise.copyTo(f(cv::Rect(0, 0, 320, 40)));
+  cv::Mat1b img;
+  f.convertTo(img, CV_8U);
+  auto free_top = [&](double noise_texture) {
+    PipelineConfig cfg;
+    cfg.min_texture = 3.0;
+    cfg.noise_texture = noise_texture;
+    Pipeline p(cfg, noise_calibration());
+    const FrameOutput out = p.on_frame(to_msg(img, 1));
+    int n = 0;
+    for (int i = 0; i < 2 * 16; ++i) n += out.free_space->is_free[static_cast<std::size_t>(i)];
+    return n;
+  };
+  EXPECT_GT(free_top(0.0), 4) << "the wall no longer passes for carpet without the floor: this test shows nothing";
+  EXPECT_EQ(free_top(2.4), 0);
+}
+
+TEST(Pipeline, ConfigValuesOutOfRangeNameTheirKey) {
+  for (const auto& [key, yaml] : std::vector<std::pair<std::string, std::string>>{
+           {"free_space.noise_texture", "free_space: {noise_texture: -1}"},
+           {"litter.pale_ratio", "litter: {pale_ratio: -0.5}"},
+           {"litter.min_pale_pixels", "litter: {min_pale_pixels: 0}"},
+           {"litter.dark_ratio", "litter: {dark_ratio: 1.5}"},
+           {"litter.max_dark_pixels", "litter: {max_dark_pixels: -1}"},
+           {"litter.crossing_fraction", "litter: {crossing_fraction: 1.0}"},
+           {"litter.min_carpet_around", "litter: {min_carpet_around: 2}"}}) {
+    pal::Params p = pal::Params::parse(yaml, "test.yaml");
+    try {
+      PipelineConfig::from_params(p);
+      ADD_FAILURE() << key << ": no error";
+    } catch (const pal::Error& e) {
+      EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("test.yaml"), std::string::npos) << e.what();
+    }
+  }
 }
 
 TEST(Pipeline, InconsistentFramesAreRefusedAndGapsCountedAsDropped) {
