@@ -148,7 +148,10 @@ bool drive_straight_over(const Point& b, const JohConfig& c) {
 class VacuumCm final : public abba::CompetenceModule {
  public:
   explicit VacuumCm(Blackboard& bb) : bb_(bb), pid_(bb.cfg.pid) {}
-  void activate(CmContext&) override { pid_.reset(); }
+  void activate(CmContext&) override {
+    pid_.reset();
+    ahead_id_ = -1;
+  }
   CmStatus iterate(CmContext&) override {
     // Its servo turns to litter by walls and furniture, where the guard held it off the litter
     // (the team vacuumed 0.29 of the lab's litter on seeds 1-3 with it, 0.39 without); but
@@ -159,7 +162,11 @@ class VacuumCm final : public abba::CompetenceModule {
     const LitterTarget* t = bb_.per.target();
     if (!t) return CmStatus::Finished;
     const Point b = to_local(bb_.per.pose(), t->p);
-    if (b.x < -c.vacuum_pass_m || (b.x < 0.0 && std::abs(b.y) > 0.3)) {
+    if (b.x > 0.0) ahead_id_ = t->id;
+    // Behind or beside is "driven over" only for a target this servo has had ahead: after a
+    // dodge beside a pile it is still there (team seed 7, 219 s: a pile of 49 seen made,
+    // 0.2 m off when a person came, taken for done, vacuumed by chance 257 s later).
+    if (ahead_id_ == t->id && (b.x < -c.vacuum_pass_m || (b.x < 0.0 && std::abs(b.y) > 0.3))) {
       // Driven over it (or past it): done. Near an announced pile, that pile is done; once the
       // camera has placed the pile (sighted), only the litter there is it (seed 7: a particle
       // 0.7 m off, driven over, ended the look for a pile of 76 beside it).
@@ -195,6 +202,7 @@ class VacuumCm final : public abba::CompetenceModule {
  private:
   Blackboard& bb_;
   BearingPid pid_;
+  int ahead_id_ = -1;  // the target this activation has had ahead of Joh
 };
 
 // Bump: the reflex when servoing picked an obstacle (the book): back off, turn away, and

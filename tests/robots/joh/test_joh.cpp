@@ -1209,6 +1209,31 @@ TEST_P(JohNetworkDoneNear, LitterOnTheEstimateFinishesThePile) {
   EXPECT_EQ(per.pile_rechecks, 0);
 }
 
+// A dodge beside a pile moves Joh on: when Vacuum takes over again, its target lies behind and
+// beside. That is no "driven over" (team seed 7, 219 s: a pile of 49 seen made, 0.2 m off when a
+// person came, was taken for done and vacuumed only 257 s later, by chance).
+TEST_P(JohNetworkDoneNear, ATargetBesideJohAfterADodgeIsNoPileDone) {
+  place_pile_ahead_right();
+  auto& per = brain_.perception();
+  vision(s_.utime);
+  per.on_litter(litter_at(cfg_, s_.utime, 1.75, -0.75), s_.t);
+  per.on_litter(litter_at(cfg_, s_.utime, 1.75, -0.75), s_.t);
+  ASSERT_EQ(run(30), "Vacuum");
+  sonar_behind(1.2);
+  run(10);
+  for (int k = 0; k < 4; ++k) echo_behind(0.9 - 0.06 * k, 10);
+  ASSERT_EQ(brain_.active(), "Dodge");
+  s_.odo = {1.95, -0.35, 0.0};  // the dodge took Joh past the pile, 0.4 m to its left
+  std::string a;
+  for (int k = 0; k < 400 && a != "Vacuum"; ++k) a = run(1);
+  ASSERT_EQ(a, "Vacuum");
+  run(5);
+  ASSERT_NE(per.pile(), nullptr);
+  EXPECT_EQ(per.piles_claimed, 0);
+  EXPECT_EQ(brain_.active(), "Vacuum");
+  EXPECT_NE(cmd_.w, 0.0);  // turning back to it
+}
+
 INSTANTIATE_TEST_SUITE_P(OnAndOff, JohNetworkDoneNear, ::testing::Values(0.25, 0.0));
 
 TEST(JohConfigPile, ANegativeDoneNearIsNamed) {
