@@ -109,7 +109,8 @@ cv::Mat1f CarpetGrid::values(const GrayView& frame) {
   if (carpet_.empty()) throw pal::Error("carpet grid: no carpet learnt (learn_carpet or set_carpet first)");
   // The gain in steps of 1% (requantising the templates costs): a function of this frame
   // alone, so the values do not depend on the frames before it.
-  const double gain = std::pow(1.01, std::round(std::log(std::max(floor_brightness(frame), 1.0) / reference_brightness_) / std::log(1.01)));
+  floor_ = floor_brightness(frame);
+  const double gain = std::pow(1.01, std::round(std::log(std::max(floor_, 1.0) / reference_brightness_) / std::log(1.01)));
   if (gain != gain_) load_templates(gain);
   matcher_.match(frame);
   const std::size_t k = carpet_.size();

@@ -45,6 +45,7 @@ class CarpetGrid {
   // size is not the configured one or no carpet was learnt.
   cv::Mat1f values(const GrayView& frame);
   double last_gain() const { return gain_; }
+  double last_floor_brightness() const { return floor_; }  // of the last frame (floor_brightness)
 
   const CarpetGridConfig& config() const { return config_; }
   const GridGeometry& geometry() const { return geometry_; }
@@ -61,6 +62,7 @@ class CarpetGrid {
   std::vector<Template> carpet_;
   double reference_brightness_ = 0;
   double gain_ = 1.0;         // of the templates now in the matcher
+  double floor_ = 0;          // the last frame's floor_brightness
   std::vector<int> ids_;      // cell-major: cell * carpet + k
 };
 

@@ -104,6 +104,7 @@ FreeSpaceResult FreeSpaceDetector::detect(const GrayView& frame) {
   r.value = r.raw.mul(weights());
   r.threshold = cal_.threshold;
   r.gain = grid_.last_gain();
+  r.floor_brightness = grid_.last_floor_brightness();
   r.free = cv::Mat1b(r.value.rows, r.value.cols);
   for (int i = 0; i < r.value.rows; ++i)
     for (int j = 0; j < r.value.cols; ++j) r.free(i, j) = r.value(i, j) < r.threshold ? 1 : 0;

@@ -39,6 +39,7 @@ struct FreeSpaceResult {
   cv::Mat1b free;   // 1 free, 0 occupied
   double threshold = 0;
   double gain = 1;  // brightness gain applied
+  double floor_brightness = 0;  // the frame's, measured for the gain (carpet_grid.hpp)
 };
 
 class FreeSpaceDetector {

@@ -49,11 +49,10 @@ std::vector<InterestPoint> InterestOperator::find(const cv::Mat1f& values, const
       if (!peak) continue;
       // Isolation: walk 8 directions to the zero crossing; it must be inside the grid
       // and within R cells in every direction.
-      static constexpr int kDir[8][2] = {{1, 0}, {1, 1}, {0, 1}, {-1, 1}, {-1, 0}, {-1, -1}, {0, -1}, {1, -1}};
       bool isolated = true;
       double radius = 0;
       const float floor_level = static_cast<float>(config_.crossing_fraction) * v;
-      for (const auto& d : kDir) {
+      for (const auto& d : kEightDirections) {
         int k = 1;
         for (; k <= R; ++k) {
           const int rr = r + k * d[1], cc = c + k * d[0];

@@ -40,6 +40,9 @@ struct InterestConfig {
   int max_dark_pixels = 0;
 };
 
+// The eight grid directions (column, row steps), counter-clockwise from +column.
+inline constexpr int kEightDirections[8][2] = {{1, 0}, {1, 1}, {0, 1}, {-1, 1}, {-1, 0}, {-1, -1}, {0, -1}, {1, -1}};
+
 struct InterestPoint {
   Eigen::Vector2d pixel;                // image position (response-weighted centroid)
   std::optional<Eigen::Vector2d> floor; // relative to the robot (x ahead, y left), if below the horizon

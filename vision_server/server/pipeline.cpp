@@ -217,18 +217,15 @@ cv::Mat1f neutral_flat_cells(const cv::Mat1f& values, const cv::Mat1b& flat) {
       if (flat(r, c) || (r > 0 && flat(r - 1, c))) out(r, c) = median;
   return out;
 }
-}  // namespace
 
-namespace {
 // Litter lies on the carpet: of the cells two and three cells away from an object in the
 // eight directions (inside the grid), the fraction that is free floor. Flo's marker, pale on
 // top of its body, was taken for a pile 2 m off: its flat sides count as carpet for the
 // interest operator (flat_neutral), but they are no free floor.
 double carpet_around(const cv::Mat1b& free, const GridGeometry& g, const Eigen::Vector2d& px) {
   const int c0 = static_cast<int>(std::lround((px.x() - g.x0) / g.dx)), r0 = static_cast<int>(std::lround((px.y() - g.y0) / g.dy));
-  static constexpr int kDir[8][2] = {{1, 0}, {1, 1}, {0, 1}, {-1, 1}, {-1, 0}, {-1, -1}, {0, -1}, {1, -1}};
   int cells = 0, carpet = 0;
-  for (const auto& d : kDir)
+  for (const auto& d : kEightDirections)
     for (int k = 2; k <= 3; ++k) {
       const int r = r0 + k * d[1], c = c0 + k * d[0];
       if (r < 0 || r >= free.rows || c < 0 || c >= free.cols) continue;
@@ -278,9 +275,9 @@ void Pipeline::stage_free_space_and_litter(const GrayView& g, const image_t& img
   InterestConfig ic = config_.litter.interest;
   ic.min_intensity *= fs.gain;
   ic.max_intensity = std::min(255.0, ic.max_intensity * fs.gain);
-  const double floor = floor_brightness(g);  // litter's colours against this frame's carpet
-  ic.pale_level = config_.litter.pale_ratio * floor;
-  ic.dark_level = config_.litter.dark_ratio * floor;
+  // Litter's colours against this frame's carpet.
+  ic.pale_level = config_.litter.pale_ratio * fs.floor_brightness;
+  ic.dark_level = config_.litter.dark_ratio * fs.floor_brightness;
   InterestOperator op(ic);
   const auto points = op.find(config_.litter.flat_neutral ? neutral_flat_cells(fs.value, flat) : fs.value,
                               free_space_->grid().geometry(), g, camera_ ? &*camera_ : nullptr);
