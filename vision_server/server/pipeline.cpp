@@ -200,8 +200,8 @@ FrameOutput Pipeline::on_frame(const image_t& img) {
 // beyond 2.2 m, nor a pile by a wall from further off). For the interest operator they
 // take the median value of the textured cells, as if carpet; so does the cell under each
 // (a wall's base, half wall and half carpet: its high values, a row across the image, kept
-// a pile 0.62 m from the wall from being isolated; facing it at 1.5-2 m, 6 of 36 views found
-// it, 26 with the base neutral).
+// a pile 0.62 m from the wall from being isolated: facing it at 1.5-2 m, 6 of 36 views found
+// it, 22 with the base neutral, LitterAccuracy.PilesByAWallSeenUnderDimmedLights).
 namespace {
 cv::Mat1f neutral_flat_cells(const cv::Mat1f& values, const cv::Mat1b& flat) {
   std::vector<float> textured;
